@@ -25,7 +25,7 @@ shipnav_add_library(nav     DEPS Eigen3::Eigen GeographicLib::GeographicLib)
 shipnav_add_library(filters DEPS shipnav::nav)
 shipnav_add_library(init    DEPS shipnav::filters Ceres::ceres)
 shipnav_add_library(plugins DEPS shipnav::init)
-shipnav_add_library(io      EXCLUDE dds DEPS shipnav::nav shipnav::filters yaml-cpp nlohmann_json::nlohmann_json)
+shipnav_add_library(io      EXCLUDE dds DEPS shipnav::nav shipnav::filters shipnav::init yaml-cpp nlohmann_json::nlohmann_json)
 
 # Fast DDS lives only in io/dds (its own target shipnav_dds, generated IDL code); off: no DDS anywhere.
 if(SHIPNAV_WITH_DDS AND EXISTS ${PROJECT_SOURCE_DIR}/io/dds/CMakeLists.txt)
