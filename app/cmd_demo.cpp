@@ -1,0 +1,35 @@
+// `shipnav demo`: simulate a voyage in memory, navigate it and report (no files needed).
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+
+#include "app/command.hpp"
+#include "app/demo.hpp"
+
+namespace shipnav::app {
+
+void register_demo_command(CLI::App& app, CommandTable& table) {
+  CLI::App* sub = app.add_subcommand("demo", "simulate a voyage in memory and report (no files needed)");
+  auto args = add_config_options(sub);
+  struct Extra {
+    std::optional<std::uint64_t> seed;
+    std::optional<double> duration_s;
+  };
+  auto extra = std::make_shared<Extra>();
+  sub->add_option("--seed", extra->seed, "simulation seed (overrides simulation.seed)");
+  sub->add_option("--duration-s", extra->duration_s, "voyage duration [s] (default 1800)")
+      ->check(CLI::PositiveNumber);
+  table.add(sub, [args, extra](std::ostream& out, std::ostream& err) {
+    // --seed / --duration-s are overrides like any other, so the default voyage is sized to the duration.
+    ConfigArgs resolved = *args;
+    if (extra->seed) resolved.overrides.push_back(fmt::format("simulation.seed={}", *extra->seed));
+    if (extra->duration_s) resolved.overrides.push_back(fmt::format("simulation.duration_s={}", *extra->duration_s));
+    DemoOptions demo_opt;
+    demo_opt.config = resolved.resolve();
+    return run_demo(demo_opt, out, err);
+  });
+}
+
+}  // namespace shipnav::app
