@@ -122,7 +122,7 @@ std::string EkfConfig::validate() const {
   }
 
   SHIPNAV_CHECK(need_finite("gnss.lever_arm_b_m", gnss.lever_arm_b_m));
-  if (gnss.lever_arm_b_m.norm() > 500.0) return "gnss.lever_arm_b_m is longer than 500 m";
+  if (gnss.lever_arm_b_m.lpNorm<Eigen::Infinity>() > 500.0) return "gnss.lever_arm_b_m has a component beyond 500 m";
   SHIPNAV_CHECK(need_pos("gnss.reported_sigma_scale", gnss.reported_sigma_scale));
   SHIPNAV_CHECK(need_pos("gnss.min_sigma_m", gnss.min_sigma_m));
   SHIPNAV_CHECK(need_sigma("gnss.sigma_rtk_fixed", gnss.sigma_rtk_fixed));

@@ -191,9 +191,16 @@ class Loader {
       if (!msg.empty()) add(cc.path, msg, mark_of(root, cc.path));
     }
     assemble_simulation(cfg);
+    assemble_filter(cfg);
     if (issues_.empty()) {
       const std::string msg = validate(cfg.simulation);
       if (!msg.empty()) add_simulator_issues(root, msg);
+    }
+    if (issues_.empty()) {
+      // The schema's ranges hold; what is left are cross-field rules of the filter (named by its field).
+      std::string msg = cfg.filter.ekf.validate();
+      if (msg.empty()) msg = cfg.filter.alignment.validate();
+      if (!msg.empty()) add("filter", msg, mark_of(root, "filter"));
     }
     if (!issues_.empty()) throw ConfigError(issues_);
     return cfg;

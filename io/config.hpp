@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "io/filter_settings.hpp"
 #include "nav/simulator.hpp"
 
 namespace shipnav::io {
@@ -38,6 +39,7 @@ struct Config {
   SpeedLogSimConfig speed_log;    ///< YAML `speed_log`
   SimulatorConfig simulation;     ///< YAML `simulation` + copies of the sensor blocks
 };
+  FilterSettings filter;          ///< YAML `filter` (+ the sensor-derived members, see assemble_filter)
 
 /// One problem found in a configuration.
 struct ConfigIssue {

@@ -278,7 +278,7 @@ void gyrocompass_keys(Keys& k) {
   k.number("sigma_deg", kDeg, closed(0.0, 10.0), 0.1, "heading 1-sigma white noise", SHIPNAV_CFG(gyrocompass.sigma_rad));
   k.number("quantization_deg", kDeg, closed(0.0, 10.0), 0.0, "resolution of the output (e.g. 0.1); 0: off",
            SHIPNAV_CFG(gyrocompass.quantization_rad));
-  k.number("latency_ms", kMilliSec, closed(0.0, 10000.0), 0.0, "output lags the true heading by this much",
+  k.number("latency_ms", kMilliSec, closed(0.0, 1000.0), 0.0, "output lags the true heading by this much (the filter compensates up to 1 s)",
            SHIPNAV_CFG(gyrocompass.latency_s));
   k.enumeration<HeadingSource>("sentence", {{"HDT", HeadingSource::kGyrocompassHdt}, {"THS", HeadingSource::kGyrocompassThs}},
                                HeadingSource::kGyrocompassHdt, "NMEA sentence of the heading: HDT or THS",
@@ -439,6 +439,9 @@ const SectionRow kSectionRows[] = {
     {"speed_log", "the speed log (off by default)", speed_log_keys},
     {"simulation", "the simulated voyage: seed, duration, start, manoeuvres, sea state, injected biases",
      simulation_keys},
+    {"filter", "the navigation filter (error-state EKF): states, bias model, aids, gates, recovery, health; the "
+               "sensor noise, lever arm and latencies come from the sensor sections",
+     filter_keys},
 };
 
 // Docs of sub-sections (mappings inside a section).
