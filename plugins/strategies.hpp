@@ -164,7 +164,9 @@ class StaticStrategy final : public init::BiasInitializer {
 /// The conventional method: the biases the EKF converges to over the window (filters::run_replay with bias
 /// estimation on, started from the prior biases), with the filter's own 1-sigma.
 struct EkfBaselineOptions {
-  bool start_from_prior = true;  ///< seed the filter with context.prior (else zero biases, EkfConfig sigmas)
+  bool start_from_prior = true;  ///< start from context.prior's biases (else zero biases)
+  /// Use context.prior.covariance as the initial bias covariance; else (default) EkfConfig::initial's sigmas.
+  bool use_prior_covariance = false;
   /// 0: the final estimate; > 0: the mean of the emitted estimates over the last average_last_s seconds
   /// (smooths the bias wander; sigma is then the final filter sigma) [s].
   double average_last_s = 0.0;
