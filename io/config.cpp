@@ -569,6 +569,13 @@ class Loader {
         }
         return finish(k, Value{static_cast<std::int64_t>(*t)}, shown, mark);
       }
+      case KeyType::kString: {
+        if (!node.IsScalar()) {
+          add(shown, "expected a string, got " + describe(node), mark);
+          return std::nullopt;
+        }
+        return finish(k, Value{node.Scalar()}, shown, mark);
+      }
       case KeyType::kRecordList: break;
     }
     return std::nullopt;

@@ -171,6 +171,15 @@ class Keys {
     return k;
   }
 
+  /// Free text (a path, a host name). `check` on the returned key can restrict it.
+  KeyInfo& text(const std::string& name, const std::string& def, std::string doc, Ref<std::string> ref) {
+    KeyInfo& k = add(name, KeyType::kString, std::move(doc));
+    k.default_value = Value{def};
+    k.set = [ref](Config& c, std::size_t, const Value& v) { ref(c) = std::get<std::string>(v); };
+    k.get = [ref](const Config& c, std::size_t) -> Value { return ref(const_cast<Config&>(c)); };
+    return k;
+  }
+
   template <class T>
   RecordFields<T> list(const std::string& name, std::string doc, Ref<std::vector<T>> ref);
 
@@ -218,6 +227,26 @@ class RecordFields {
     k.get = [list, ref, unit](const Config& c, std::size_t i) -> Value {
       return unit.from_si(ref(list(const_cast<Config&>(c)).at(i)));
     };
+    out_->push_back(std::move(k));
+    return *this;
+  }
+
+  /// A text field; def == nullopt makes it required.
+  RecordFields& text(const std::string& field, std::optional<std::string> def, std::string doc,
+                     std::function<std::string&(T&)> ref) {
+    KeyInfo k;
+    k.path = list_path_ + "[]." + field;
+    k.type = KeyType::kString;
+    k.doc = std::move(doc);
+    k.list_path = list_path_;
+    if (def) {
+      k.default_value = Value{*def};
+    } else {
+      k.required = true;
+    }
+    auto list = list_;
+    k.set = [list, ref](Config& c, std::size_t i, const Value& v) { ref(list(c).at(i)) = std::get<std::string>(v); };
+    k.get = [list, ref](const Config& c, std::size_t i) -> Value { return ref(list(const_cast<Config&>(c)).at(i)); };
     out_->push_back(std::move(k));
     return *this;
   }

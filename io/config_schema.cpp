@@ -89,6 +89,7 @@ std::string KeyInfo::type_text() const {
     }
     case KeyType::kTimestamp: return "ISO-8601 UTC";
     case KeyType::kRecordList: return "list";
+    case KeyType::kString: return "string";
   }
   return "?";
 }
@@ -108,6 +109,25 @@ std::string format_value(const KeyInfo& key, const Value& value) {
     case KeyType::kEnum: return std::get<std::string>(value);
     case KeyType::kTimestamp: return "\"" + format_iso8601_utc(std::get<std::int64_t>(value)) + "\"";
     case KeyType::kRecordList: return std::get<std::int64_t>(value) == 0 ? "[]" : "(list)";
+    case KeyType::kString: {
+      // YAML double-quoted scalar: backslash escapes for the quote, the backslash and control characters.
+      std::string out = "\"";
+      for (const char ch : std::get<std::string>(value)) {
+        const auto u = static_cast<unsigned char>(ch);
+        if (ch == '"' || ch == '\\') {
+          out += '\\';
+          out += ch;
+        } else if (u < 0x20) {
+          static const char* const kHex = "0123456789abcdef";
+          out += "\\x";
+          out += kHex[u >> 4];
+          out += kHex[u & 15];
+        } else {
+          out += ch;
+        }
+      }
+      return out + "\"";
+    }
   }
   return "?";
 }

@@ -27,6 +27,7 @@ enum class KeyType : std::uint8_t {
   kEnum,        ///< one of `choices`, matched case-insensitively (Value: std::string, canonical spelling)
   kTimestamp,   ///< ISO-8601 UTC instant, e.g. 2026-01-01T00:00:00Z (Value: std::int64_t ns since 1970)
   kRecordList,  ///< list of mappings whose fields are the keys "<path>[].<field>" (Value: std::int64_t count)
+  kString,      ///< free text, e.g. a file path (Value: std::string); printed double-quoted
 };
 
 /// Human unit of a key and its conversion to SI: si = human * num / den. Either factor may be 1, so that

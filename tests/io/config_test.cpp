@@ -127,7 +127,25 @@ void expect_speed_log_same(const SpeedLogSimConfig& a, const SpeedLogSimConfig& 
 }
 
 /// Every field of two configs, bit-exact.
+/// Every key of the schema reads back the same (the sections added after the simulator's, e.g. filter, are
+/// compared only this way; the typed comparisons below also catch struct fields the schema does not map).
+void expect_schema_values_same(const Config& a, const Config& b) {
+  for (const KeyInfo& k : config_schema()) {
+    if (!k.list_path.empty()) continue;
+    const Value va = k.get(a, 0);
+    const Value vb = k.get(b, 0);
+    EXPECT_TRUE(va == vb) << k.path << ": " << format_value(k, va) << " vs " << format_value(k, vb);
+    if (k.type != KeyType::kRecordList || !(va == vb)) continue;
+    const auto n = static_cast<std::size_t>(std::get<std::int64_t>(va));
+    for (const KeyInfo& f : config_schema()) {
+      if (f.list_path != k.path) continue;
+      for (std::size_t i = 0; i < n; ++i) EXPECT_TRUE(f.get(a, i) == f.get(b, i)) << f.path << "[" << i << "]";
+    }
+  }
+}
+
 void expect_config_same(const Config& a, const Config& b) {
+  expect_schema_values_same(a, b);
   EXPECT_SAME(a.schema_version, b.schema_version);
   expect_imu_same(a.imu, b.imu);
   expect_gnss_same(a.gnss, b.gnss);
