@@ -79,9 +79,12 @@ init::BiasEstimate ButterworthStrategy::estimate(const init::StrategyContext& co
       // Zero-phase: |H|^2, DC gain 1, no phase lag; the mean of the filtered series over the trimmed window.
       const std::vector<double> y = dsp::sosfiltfilt(sos, d.diff[a], padlen);
       e.bias[ia] = accurate_mean(y.data() + k0, n - 2 * k0);
-      // NOTE(plugins): the filter has unit DC gain and the window is long against its time constant, so the
-      // trimmed mean of y has the zero-frequency noise of the trimmed mean of d: batch means of d there.
-      e.sigma[ia] = batch_mean_sigma(d.diff[a].data() + k0, n - 2 * k0);
+      // NOTE(plugins): batch means of the filtered series over the same window. The filter has unit DC gain
+      // and the batches (window / 20) are long against its time constant, so for noise this is the
+      // zero-frequency sigma of the input's mean; what the filter removed (wave-period TG errors) no longer
+      // inflates it, what it passed (or leaks per batch) does, conservatively (a tone's batch leakage exceeds
+      // its leakage into the whole-window mean).
+      e.sigma[ia] = batch_mean_sigma(y.data() + k0, n - 2 * k0);
     } else {
       const std::vector<double> y = dsp::sosfilt(sos, d.diff[a], true);
       e.bias[ia] = y.back();
