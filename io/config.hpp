@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/filter_settings.hpp"
+#include "io/dds_config.hpp"
 #include "nav/simulator.hpp"
 
 namespace shipnav::io {
@@ -38,6 +39,7 @@ struct Config {
   HeadingSimConfig gyrocompass;   ///< YAML `gyrocompass`
   SpeedLogSimConfig speed_log;    ///< YAML `speed_log`
   SimulatorConfig simulation;     ///< YAML `simulation` + copies of the sensor blocks
+  DdsConfig dds;                  ///< YAML `dds` (io/dds_config.hpp)
 };
   FilterSettings filter;          ///< YAML `filter` (+ the sensor-derived members, see assemble_filter)
 

@@ -277,6 +277,7 @@ void gnss_keys(Keys& k);
 void gyrocompass_keys(Keys& k);
 void speed_log_keys(Keys& k);
 void simulation_keys(Keys& k);
+void dds_keys(Keys& k);
 void filter_keys(Keys& k);
 
 /// An outage list "<name>: [{start_s, end_s}, ...]" of a sensor (shared by the sensor sections).

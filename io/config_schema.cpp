@@ -459,6 +459,7 @@ const SectionRow kSectionRows[] = {
     {"speed_log", "the speed log (off by default)", speed_log_keys},
     {"simulation", "the simulated voyage: seed, duration, start, manoeuvres, sea state, injected biases",
      simulation_keys},
+    {"dds", "the Fast DDS sink: domain, transport, topics with rate limits and QoS, ROS 2 topics, security", dds_keys},
     {"filter", "the navigation filter (error-state EKF): states, bias model, aids, gates, recovery, health; the "
                "sensor noise, lever arm and latencies come from the sensor sections",
      filter_keys},
