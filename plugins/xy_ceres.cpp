@@ -5,9 +5,10 @@
 // Derivatives: one EKF re-run per residual vector, so the Jacobian is by central differences on the whole
 // residual vector (2p re-runs, evaluated concurrently; the residuals at the point itself are cached from the
 // cost evaluation that accepted the step, so a Jacobian costs 2p re-runs, not 2p + 1). The step
-// (init.xy.diff_step_mps2, default 1e-4 m/s^2) is justified by the step study in
-// tests/init/xy_objective_test.cpp: the derivative is flat to ~1e-5 relative between 1e-6 and 1e-4 m/s^2,
-// round-off shows below ~1e-7, truncation (O(h^2)) above ~1e-3.
+// (init.xy.diff_step_mps2 = 1e-4 m/s^2 for x / y, diff_step_z_mps2 = 1e-6 for z) is justified by the step study
+// in tests/init/xy_objective_test.cpp: for x / y the derivative is flat to ~1e-6 relative from 1e-5 to
+// 1e-2 m/s^2 (the innovations are linear in x / y there) and round-off shows below 1e-6 (3e-3 relative at
+// 1e-8); for z it is constant up to 1e-5 and moves by 1 % at 1e-4 (the z response is ~250x stronger).
 #include <ceres/ceres.h>
 
 #include <cmath>
@@ -52,8 +53,8 @@ class AltitudeCost final : public ceres::CostFunction {
     if (r == nullptr && want_jacobian) {
       // Nominal point and the 2p perturbed points in one concurrent batch.
       std::vector<Eigen::Vector3d> c{init::xy_full_bias(x, objective_.prior_accel_bias())};
-      const double h = objective_.config().diff_step_mps2;
       for (int j = 0; j < p_; ++j) {
+        const double h = init::xy_step(objective_.config(), j);
         Eigen::VectorXd xp = x, xm = x;
         xp[j] += h;
         xm[j] -= h;
@@ -65,6 +66,7 @@ class AltitudeCost final : public ceres::CostFunction {
       for (int j = 0; j < p_; ++j) {
         const auto& rp = ev[static_cast<std::size_t>(1 + 2 * j)].residuals_m;
         const auto& rm = ev[static_cast<std::size_t>(2 + 2 * j)].residuals_m;
+        const double h = init::xy_step(objective_.config(), j);
         for (std::size_t k = 0; k < n; ++k) J(static_cast<Eigen::Index>(k), j) = (rp[k] - rm[k]) / (2.0 * h);
       }
       nominal = std::move(ev[0]);
@@ -159,6 +161,10 @@ class XyCeresRefiner final : public init::XyRefiner {
     opt.function_tolerance = config_.function_tolerance;
     opt.gradient_tolerance = config_.gradient_tolerance;
     opt.parameter_tolerance = config_.parameter_tolerance;
+    // NOTE: with bounds, Ceres' trust-region minimizer improves a projected step by a line search that
+    // evaluates the Jacobian at every trial point (2p EKF re-runs each); measured 20 re-runs per iteration
+    // instead of 7. Off: a step leaving the box is simply projected.
+    opt.max_num_line_search_step_size_iterations = 0;
     opt.num_threads = 1;  // the parallelism is inside the cost function (concurrent EKF re-runs)
     opt.logging_type = ceres::SILENT;
     opt.minimizer_progress_to_stdout = false;
