@@ -71,13 +71,13 @@ fdds::DomainParticipantQos participant_qos(const DdsConfig& cfg, const std::stri
   if (cfg.security.enabled) {
     const auto& s = cfg.security;
     add_property(q, "dds.sec.auth.plugin", "builtin.PKI-DH");
-    add_property(q, "dds.sec.auth.builtin.PKI-DH.identity_ca", "file:" + s.identity_ca);
-    add_property(q, "dds.sec.auth.builtin.PKI-DH.identity_certificate", "file:" + s.identity_cert);
-    add_property(q, "dds.sec.auth.builtin.PKI-DH.private_key", "file:" + s.private_key);
+    add_property(q, "dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + s.identity_ca);
+    add_property(q, "dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + s.identity_cert);
+    add_property(q, "dds.sec.auth.builtin.PKI-DH.private_key", "file://" + s.private_key);
     add_property(q, "dds.sec.access.plugin", "builtin.Access-Permissions");
-    add_property(q, "dds.sec.access.builtin.Access-Permissions.permissions_ca", "file:" + s.permissions_ca);
-    add_property(q, "dds.sec.access.builtin.Access-Permissions.governance", "file:" + s.governance);
-    add_property(q, "dds.sec.access.builtin.Access-Permissions.permissions", "file:" + s.permissions);
+    add_property(q, "dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + s.permissions_ca);
+    add_property(q, "dds.sec.access.builtin.Access-Permissions.governance", "file://" + s.governance);
+    add_property(q, "dds.sec.access.builtin.Access-Permissions.permissions", "file://" + s.permissions);
     add_property(q, "dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   }
   return q;

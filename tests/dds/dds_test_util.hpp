@@ -127,7 +127,9 @@ inline double num(const nlohmann::json& j) {
 #define SHIPNAV_EXPECT_SAME(a, b)                                              \
   do {                                                                         \
     const double sa_ = (a), sb_ = (b);                                         \
-    if (!(std::isnan(sa_) && std::isnan(sb_))) EXPECT_EQ(sa_, sb_) << #a;      \
+    if (!(std::isnan(sa_) && std::isnan(sb_))) {                               \
+      EXPECT_EQ(sa_, sb_) << #a;                                               \
+    }                                                                          \
   } while (0)
 
 inline void expect_vec(const nlohmann::json& j, const Eigen::Vector3d& v, const char* what) {
