@@ -76,7 +76,7 @@ struct XyRefineConfig {
 
   /// Central-difference step on the accel bias [m/s^2]. NOTE: chosen from the measured numerical noise of
   /// the EKF re-run and the curvature of the objective (tests/init/xy_objective_test.cpp,
-  /// StepStudy); see the README of init/ for the numbers.
+  /// DifferenceStepStudy): flat from 1e-5 to 1e-2 for x / y.
   double diff_step_mps2 = 1e-4;
   /// Central-difference step on accel z (joint_z) [m/s^2]. NOTE: the innovations are ~250x more sensitive
   /// to z than to x / y and stop being linear in z above ~1e-5 m/s^2 (measured: the derivative moves by 1 %
@@ -103,7 +103,9 @@ struct XyRefineConfig {
   /// Observability guard: the refinement is rejected (the prior is kept) when the 1-sigma of x or y from the
   /// covariance exceeds guard_max_sigma_mps2, or when the condition number of the Gauss-Newton Hessian J'J
   /// (in m/s^2 units) exceeds guard_max_condition.
-  double guard_max_sigma_mps2 = 5e-3;
+  /// NOTE: 1e-2 separates the measured cases: 3e-3 .. 5.2e-3 (x, y) on the 30-min zig-zag, 3e-2 .. 1e-1 on the
+  /// calm straight voyage (tests/init/xy_refine_test.cpp).
+  double guard_max_sigma_mps2 = 1e-2;
   double guard_max_condition = 1e8;
 
   /// Empty when valid, else a message naming the first bad field (e.g. "init.xy.grid_step_mps2 ...").

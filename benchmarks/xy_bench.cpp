@@ -1,0 +1,51 @@
+// X/Y refinement: xy_ceres against the paper's grid loop (xy_grid) on the same 30-minute window, with and
+// without concurrent EKF re-runs. Counters: ekf_reruns (objective evaluations), error_mps2 (max |x|, |y| error
+// against the realised truth), s_per_rerun. One iteration each: a refinement is seconds, not microseconds.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "plugins/register_xy.hpp"
+#include "tests/init/xy_fixture.hpp"
+
+namespace shipnav::init {
+namespace {
+
+testing::XyCase& bench_case() {
+  static testing::XyCase c(testing::xy_voyage_config(1, 0.039, 0.016, testing::Manoeuvre::kZigZag));
+  return c;
+}
+
+void run(benchmark::State& state, bool grid) {
+  testing::XyCase& c = bench_case();
+  XyRefineConfig cfg = testing::test_xy_config();
+  cfg.parallel = state.range(0) != 0;
+  const std::unique_ptr<XyRefiner> r = grid ? plugins::make_xy_grid_refiner(cfg) : plugins::make_xy_ceres_refiner(cfg);
+  XyRefinement out;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    out = r->refine(c.context);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(out);
+  }
+  const Eigen::Vector3d e = out.accel_bias_mps2 - c.truth();
+  state.counters["ekf_reruns"] = out.objective_evaluations;
+  state.counters["error_mps2"] = std::max(std::fabs(e.x()), std::fabs(e.y()));
+  state.counters["error_x_mps2"] = e.x();
+  state.counters["error_y_mps2"] = e.y();
+  state.counters["observable"] = out.observable ? 1 : 0;
+  state.counters["s_per_rerun"] = seconds / static_cast<double>(state.iterations()) / out.objective_evaluations;
+}
+
+void BM_XyCeres(benchmark::State& state) { run(state, false); }
+void BM_XyGrid(benchmark::State& state) { run(state, true); }
+
+// Arg: 1 = parallel (2 threads), 0 = sequential.
+BENCHMARK(BM_XyCeres)->Arg(1)->Arg(0)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_XyGrid)->Arg(1)->Arg(0)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+}  // namespace shipnav::init
