@@ -1,5 +1,6 @@
 #include "filters/alignment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -141,6 +142,11 @@ std::optional<AlignmentResult> MovingAligner::result() const {
     const Eigen::Vector3d w_ie = wgs84::earth_rate_n(fix_->lat_rad);
     v_n = fix_->v_n_mps - C * w.cross(lever) + w_ie.cross(C * lever);
     r.velocity_from_gnss = true;
+    // A fix without a vertical velocity (NMEA) says v_D = 0: the heave and the mast's rotation make it
+    // wrong by up to a few dm/s.
+    if (!fix_->has_vertical_velocity) {
+      r.sigmas.vel_ned_mps.z() = std::max(r.sigmas.vel_ned_mps.z(), cfg_.differenced_velocity_sigma_mps);
+    }
   } else if (prev_fix_ && to_seconds(fix_->t_ns - prev_fix_->t_ns) <= cfg_.velocity_from_fixes_max_dt_s) {
     const Geodetic a{prev_fix_->lat_rad, prev_fix_->lon_rad, prev_fix_->h_m};
     const Geodetic b{fix_->lat_rad, fix_->lon_rad, fix_->h_m};

@@ -92,6 +92,7 @@ ErrorStateEkf<N>::ErrorStateEkf(const EkfConfig& cfg) : cfg_(cfg), builder_(cfg.
   }
   gate_pos2_ = chi2_quantile(cfg.gnss.gate_probability_pos, 2);
   gate_pos3_ = chi2_quantile(cfg.gnss.gate_probability_pos, 3);
+  gate_vel2_ = chi2_quantile(cfg.gnss.gate_probability_vel, 2);
   gate_vel3_ = chi2_quantile(cfg.gnss.gate_probability_vel, 3);
   gate_heading_ = chi2_quantile(cfg.heading.gate_probability, 1);
   gate_log1_ = chi2_quantile(cfg.speed_log.gate_probability, 1);
@@ -780,6 +781,7 @@ UpdateResult ErrorStateEkf<N>::fuse_gnss_velocity(const GnssFix& fix) {
   sigma = sigma.cwiseMax(cfg_.gnss.min_sigma_velocity_mps);
   const MeasurementModel<3> m =
       gnss_velocity_model(x_, fix.v_n_mps, cfg_.gnss.lever_arm_b_m, last_gyro_raw_, sigma);
+  if (!fix.has_vertical_velocity) return update<2>(select_rows<2>(m, std::array<int, 2>{0, 1}), gate_vel2_, st, fix.t_ns);
   return update<3>(m, gate_vel3_, st, fix.t_ns);
 }
 
@@ -844,11 +846,14 @@ void ErrorStateEkf<N>::reset_to_gnss(const GnssFix& fix) {
   if (fix.has_velocity && g.use_velocity) {
     const Vector3d w = correct_gyro(last_gyro_raw_, x_, 1.0);
     const Vector3d w_ie = wgs84::earth_rate_n(x_.kin.pos.lat_rad);
+    const double vd_before = x_.kin.v_n.z();
     x_.kin.v_n = fix.v_n_mps - (C * w.cross(g.lever_arm_b_m) - w_ie.cross(C * g.lever_arm_b_m));
     Vector3d sv = Vector3d::Constant(g.sigma_velocity_mps);
     if ((fix.sigma_vel_ned_mps.array() > 0.0).all()) sv = fix.sigma_vel_ned_mps;
     sv = sv.cwiseMax(g.min_sigma_velocity_mps) * g.reset_sigma_inflation;
-    for (int i = 0; i < 3; ++i) {
+    const int nv = fix.has_vertical_velocity ? 3 : 2;  // without a measured v_D keep the INS's and its variance
+    if (nv == 2) x_.kin.v_n.z() = vd_before;
+    for (int i = 0; i < nv; ++i) {
       P_.row(kVel.idx + i).setZero();
       P_.col(kVel.idx + i).setZero();
       P_(kVel.idx + i, kVel.idx + i) = sv[i] * sv[i];

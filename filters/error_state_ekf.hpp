@@ -192,7 +192,7 @@ class ErrorStateEkf final : public NavFilter {
 
   EkfConfig cfg_;
   // Gate thresholds (chi-square quantiles), precomputed.
-  double gate_pos2_ = 0.0, gate_pos3_ = 0.0, gate_vel3_ = 0.0, gate_heading_ = 0.0;
+  double gate_pos2_ = 0.0, gate_pos3_ = 0.0, gate_vel2_ = 0.0, gate_vel3_ = 0.0, gate_heading_ = 0.0;
   double gate_log1_ = 0.0, gate_log2_ = 0.0, gate_hull1_ = 0.0, gate_hull2_ = 0.0, gate_height_ = 0.0;
 
   bool initialized_ = false;

@@ -1,11 +1,35 @@
 #include "filters/truth_compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "filters/error_state.hpp"
 #include "nav/rotation.hpp"
+#include "nav/signal.hpp"
 
 namespace shipnav::filters {
+
+TrajectoryPoint interpolate_truth(const TrajectoryPoint& a, const TrajectoryPoint& b, TimeNs t_ns) {
+  if (b.t_ns == a.t_ns) return a;
+  const double u = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
+  TrajectoryPoint p;
+  p.t_ns = t_ns;
+  p.pos = Geodetic{a.pos.lat_rad + u * (b.pos.lat_rad - a.pos.lat_rad), a.pos.lon_rad + u * (b.pos.lon_rad - a.pos.lon_rad),
+                   a.pos.h_m + u * (b.pos.h_m - a.pos.h_m)};
+  p.v_n = a.v_n + u * (b.v_n - a.v_n);
+  p.a_n = a.a_n + u * (b.a_n - a.a_n);
+  p.omega_nb_b = a.omega_nb_b + u * (b.omega_nb_b - a.omega_nb_b);
+  p.q_nb = dsp::slerp(a.q_nb, b.q_nb, u);
+  return p;
+}
+
+std::optional<TrajectoryPoint> truth_at(const std::vector<TrajectoryPoint>& truth, TimeNs t_ns) {
+  if (truth.empty() || t_ns < truth.front().t_ns || t_ns > truth.back().t_ns) return std::nullopt;
+  const auto it = std::lower_bound(truth.begin(), truth.end(), t_ns,
+                                   [](const TrajectoryPoint& p, TimeNs t) { return p.t_ns < t; });
+  if (it->t_ns == t_ns) return *it;
+  return interpolate_truth(*(it - 1), *it, t_ns);
+}
 
 Eigen::Matrix<double, 9, 1> solution_error(const NavSolution& s, const TrajectoryPoint& truth) {
   Eigen::Matrix<double, 9, 1> e;

@@ -6,6 +6,8 @@
 /// through filters::position_difference_ned (curvilinear, metres at the truth position).
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
+#include <vector>
 
 #include "filters/nav_solution.hpp"
 #include "nav/trajectory_generator.hpp"
@@ -32,6 +34,14 @@ struct TruthErrorStats {
 
 /// Estimate-minus-truth errors of one solution: [dN dE dD dvN dvE dvD droll dpitch dyaw].
 Eigen::Matrix<double, 9, 1> solution_error(const NavSolution& s, const TrajectoryPoint& truth);
+
+/// The truth between two samples a.t_ns <= t_ns <= b.t_ns: linear in position, velocity, acceleration and
+/// body rate, SLERP in attitude. (Between 10 Hz truth samples a ship moves metres, where treating latitude /
+/// longitude linearly errs by far less than a micrometre.)
+TrajectoryPoint interpolate_truth(const TrajectoryPoint& a, const TrajectoryPoint& b, TimeNs t_ns);
+
+/// The truth at t_ns from a time-ordered trajectory, or nullopt outside its span.
+std::optional<TrajectoryPoint> truth_at(const std::vector<TrajectoryPoint>& truth, TimeNs t_ns);
 
 /// Accumulates epochs (a solution and the truth at the same instant).
 class TruthComparator {

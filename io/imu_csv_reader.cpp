@@ -430,52 +430,62 @@ CsvReject ImuCsvParser::parse_row(std::string_view line, ImuSample* out, int* co
 
 // ---- whole files --------------------------------------------------------------------------------------------
 
+ImuCsvLineReader::ImuCsvLineReader(const ImuCsvOptions& options, const std::string& source)
+    : parser_(options, source), max_issues_(options.max_issues), comment_(options.comment) {
+  report_.source = source;
+}
+
+bool ImuCsvLineReader::feed(std::string_view line, ImuSample* out) {
+  ++line_no_;
+  if (line_no_ == 1 && line.size() >= 3 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 BOM
+  const std::string_view content = trim(line);
+  if (content.empty() || (comment_ != '\0' && content.front() == comment_)) {
+    ++report_.skipped_lines;
+    return false;
+  }
+  if (!parser_.has_header()) {
+    parser_.set_header(line);
+    report_.header = parser_.header();
+    report_.kind = parser_.kind();
+    return false;
+  }
+  ++report_.data_rows;
+  int column = 0;
+  const CsvReject r = parser_.parse_row(line, out, &column);
+  if (r == CsvReject::kNone) {
+    ++report_.accepted;
+    return true;
+  }
+  ++report_.rejected;
+  ++report_.rejected_by_reason[static_cast<std::size_t>(r)];
+  if (report_.issues.size() < max_issues_) {
+    report_.issues.push_back(CsvIssue{line_no_, r, column, nmea_excerpt(line)});
+  } else {
+    ++report_.issues_not_listed;
+  }
+  return false;
+}
+
+void ImuCsvLineReader::finish() const {
+  if (!parser_.has_header()) throw ImuCsvFormatError(report_.source + ": no header row");
+}
+
 ImuCsvResult read_imu_csv_text(std::string_view text, const std::string& source, const ImuCsvOptions& options) {
-  ImuCsvParser parser(options, source);
+  ImuCsvLineReader reader(options, source);
   ImuCsvResult res;
-  ImuCsvReport& rep = res.report;
-  rep.source = source;
-  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
   res.samples.reserve(text.size() / 64 + 1);
-  std::uint64_t line_no = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t end = pos;
     while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
     const std::string_view line = text.substr(pos, end - pos);
-    ++line_no;
     if (end < text.size() && text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') ++end;
     pos = end + 1;
-
-    const std::string_view content = trim(line);
-    if (content.empty() || (options.comment != '\0' && content.front() == options.comment)) {
-      ++rep.skipped_lines;
-      continue;
-    }
-    if (!parser.has_header()) {
-      parser.set_header(line);
-      rep.header = parser.header();
-      rep.kind = parser.kind();
-      continue;
-    }
-    ++rep.data_rows;
     ImuSample s;
-    int column = 0;
-    const CsvReject r = parser.parse_row(line, &s, &column);
-    if (r == CsvReject::kNone) {
-      res.samples.push_back(s);
-      ++rep.accepted;
-      continue;
-    }
-    ++rep.rejected;
-    ++rep.rejected_by_reason[static_cast<std::size_t>(r)];
-    if (rep.issues.size() < options.max_issues) {
-      rep.issues.push_back(CsvIssue{line_no, r, column, nmea_excerpt(line)});
-    } else {
-      ++rep.issues_not_listed;
-    }
+    if (reader.feed(line, &s)) res.samples.push_back(s);
   }
-  if (!parser.has_header()) throw ImuCsvFormatError(source + ": no header row");
+  reader.finish();
+  res.report = reader.report();
   return res;
 }
 

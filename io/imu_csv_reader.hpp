@@ -166,6 +166,28 @@ class ImuCsvParser {
   std::vector<std::string_view> fields_;  // scratch
 };
 
+/// Line-fed reader with the report bookkeeping (skipped lines, header, per-reason rejections with line
+/// numbers): the whole-text reader and the streaming file source (io/recorded_sources.hpp) both use it.
+class ImuCsvLineReader {
+ public:
+  /// Throws ImuCsvFormatError when the options are invalid.
+  ImuCsvLineReader(const ImuCsvOptions& options, const std::string& source);
+  /// One line (without its break; the first line may carry a UTF-8 BOM). Returns true and fills *out for an
+  /// accepted sample; blank / comment / header / rejected lines return false (and are counted). Throws
+  /// ImuCsvFormatError for a header lacking a required column.
+  bool feed(std::string_view line, ImuSample* out);
+  /// End of input: throws ImuCsvFormatError when no header row was seen.
+  void finish() const;
+  const ImuCsvReport& report() const noexcept { return report_; }
+
+ private:
+  ImuCsvParser parser_;
+  ImuCsvReport report_;
+  std::size_t max_issues_;
+  char comment_;
+  std::uint64_t line_no_ = 0;
+};
+
 struct ImuCsvResult {
   std::vector<ImuSample> samples;
   ImuCsvReport report;

@@ -37,6 +37,7 @@ bool apply_velocity(GnssFix& fix, const std::optional<double>& sog, const std::o
   if (!cog && *sog != 0.0) return false;  // receivers blank the COG when stopped; otherwise it is unknown
   const double c = cog.value_or(0.0);
   fix.has_velocity = true;
+  fix.has_vertical_velocity = false;  // SOG / COG only
   fix.v_n_mps = Eigen::Vector3d(*sog * std::cos(c), *sog * std::sin(c), 0.0);
   return true;
 }

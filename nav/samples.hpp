@@ -46,6 +46,9 @@ struct GnssFix {
   double h_m = 0.0;  ///< ellipsoidal height (GGA altitude + geoid separation)
   Eigen::Vector3d sigma_pos_ned_m = Eigen::Vector3d::Constant(-1.0);  ///< per-axis 1-sigma (e.g. GST); <0: unknown
   bool has_velocity = false;
+  /// v_n_mps.z() is measured. NMEA (RMC / VTG: speed and course over ground) carries no vertical velocity, so
+  /// decoded fixes set this false and the filter fuses the horizontal components only.
+  bool has_vertical_velocity = true;
   Eigen::Vector3d v_n_mps = Eigen::Vector3d::Zero();                ///< NED velocity of the antenna
   Eigen::Vector3d sigma_vel_ned_mps = Eigen::Vector3d::Constant(-1.0);
   GnssQuality quality = GnssQuality::kInvalid;

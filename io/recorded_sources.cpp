@@ -1,0 +1,200 @@
+#include "io/recorded_sources.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "io/atomic_file.hpp"
+#include "nav/rotation.hpp"
+#include "filters/truth_compare.hpp"
+
+namespace shipnav::io {
+
+// ---- IMU CSV -------------------------------------------------------------------------------------------------
+
+ImuCsvFileSource::ImuCsvFileSource(const std::string& path, const ImuCsvOptions& options, TimeNs clock_offset_ns)
+    : name_(path), lines_(path), reader_(options, path), offset_ns_(clock_offset_ns) {
+  // Read up to the header so that a file lacking a column fails here, before the run starts.
+  std::string_view line;
+  while (reader_.report().header.empty() && lines_.next(&line)) {
+    ImuSample s;
+    if (reader_.feed(line, &s)) first_ = s;  // cannot happen before the header; kept for symmetry
+  }
+  reader_.finish();
+}
+
+std::optional<AnySample> ImuCsvFileSource::next() {
+  if (first_) {
+    ImuSample s = *first_;
+    first_.reset();
+    s.t_ns += offset_ns_;
+    return AnySample(s);
+  }
+  if (done_) return std::nullopt;
+  std::string_view line;
+  while (lines_.next(&line)) {
+    ImuSample s;
+    if (reader_.feed(line, &s)) {
+      s.t_ns += offset_ns_;
+      return AnySample(s);
+    }
+  }
+  done_ = true;
+  return std::nullopt;
+}
+
+// ---- NMEA ----------------------------------------------------------------------------------------------------
+
+struct NmeaFileSources::State {
+  State(const std::string& path, const NmeaStreamOptions& options) : lines(path), decoder(path, options) {}
+  LineReader lines;
+  NmeaStreamDecoder decoder;
+  bool eof = false;
+  std::deque<AnySample> queue[5];  // gnss, heading, speed log, rate of turn, attitude
+
+  void take() {
+    NmeaSamples s = decoder.take_samples();
+    for (auto& x : s.gnss) queue[0].emplace_back(std::move(x));
+    for (auto& x : s.heading) queue[1].emplace_back(std::move(x));
+    for (auto& x : s.speed_log) queue[2].emplace_back(std::move(x));
+    for (auto& x : s.rate_of_turn) queue[3].emplace_back(std::move(x));
+    for (auto& x : s.attitude) queue[4].emplace_back(std::move(x));
+  }
+
+  std::optional<AnySample> pull(int kind) {
+    std::deque<AnySample>& q = queue[kind];
+    while (q.empty() && !eof) {
+      std::string_view line;
+      if (lines.next(&line)) {
+        decoder.feed_line(line, lines.line_number());
+      } else {
+        decoder.finish();
+        eof = true;
+      }
+      take();
+    }
+    if (q.empty()) return std::nullopt;
+    AnySample s = std::move(q.front());
+    q.pop_front();
+    return s;
+  }
+};
+
+namespace {
+
+class NmeaKindSource final : public SampleSource {
+ public:
+  NmeaKindSource(std::shared_ptr<NmeaFileSources::State> state, int kind, std::string name)
+      : state_(std::move(state)), kind_(kind), name_(std::move(name)) {}
+  std::optional<AnySample> next() override { return state_->pull(kind_); }
+  const std::string& name() const override { return name_; }
+
+ private:
+  std::shared_ptr<NmeaFileSources::State> state_;
+  int kind_;
+  std::string name_;
+};
+
+}  // namespace
+
+NmeaFileSources::NmeaFileSources(const std::string& path, const NmeaStreamOptions& options)
+    : state_(std::make_shared<State>(path, options)) {}
+
+NmeaFileSources::~NmeaFileSources() = default;
+
+std::vector<std::unique_ptr<SampleSource>> NmeaFileSources::sources() {
+  static const char* const kNames[5] = {"gnss", "heading", "speed_log", "rate_of_turn", "attitude"};
+  std::vector<std::unique_ptr<SampleSource>> out;
+  for (int k = 0; k < 5; ++k) {
+    out.push_back(std::make_unique<NmeaKindSource>(state_, k, state_->lines.path() + ":" + kNames[k]));
+  }
+  return out;
+}
+
+const NmeaStreamReport& NmeaFileSources::report() const { return state_->decoder.report(); }
+
+// ---- truth ---------------------------------------------------------------------------------------------------
+
+namespace {
+
+constexpr std::array<const char*, 17> kTruthColumns = {
+    "t_ns",   "lat_deg", "lon_deg", "h_m",    "vn_mps",           "ve_mps",           "vd_mps",
+    "an_mps2", "ae_mps2", "ad_mps2", "omega_nb_x_radps", "omega_nb_y_radps", "omega_nb_z_radps", "q_nb_w",
+    "q_nb_x", "q_nb_y",  "q_nb_z"};
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t pos = 0;
+  for (;;) {
+    const std::size_t c = line.find(',', pos);
+    out.push_back(line.substr(pos, c == std::string_view::npos ? std::string_view::npos : c - pos));
+    if (c == std::string_view::npos) break;
+    pos = c + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+TruthCsvReader::TruthCsvReader(const std::string& path) : lines_(path) {
+  std::string_view line;
+  if (!lines_.next(&line)) throw std::invalid_argument(path + ": empty truth file");
+  const auto names = split(line);
+  for (const char* want : kTruthColumns) {
+    int found = -1;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == want) found = static_cast<int>(i);
+    }
+    if (found < 0) throw std::invalid_argument(path + ": truth file lacks column " + want);
+    col_.push_back(found);
+  }
+}
+
+bool TruthCsvReader::advance() {
+  std::string_view line;
+  while (!eof_ && lines_.next(&line)) {
+    if (line.empty()) continue;
+    const auto f = split(line);
+    std::array<double, kTruthColumns.size()> v{};
+    TimeNs t = 0;
+    bool ok = true;
+    for (std::size_t i = 0; i < kTruthColumns.size() && ok; ++i) {
+      const auto c = static_cast<std::size_t>(col_[i]);
+      if (c >= f.size()) {
+        ok = false;
+      } else if (i == 0) {
+        ok = parse_csv_time(f[c], ImuTimeUnit::kNanoseconds, &t) == CsvReject::kNone;
+      } else {
+        ok = parse_csv_double(f[c], &v[i]) == CsvReject::kNone;
+      }
+    }
+    if (!ok || (b_ && t <= b_->t_ns)) {
+      ++rejected_;
+      continue;
+    }
+    TrajectoryPoint p;
+    p.t_ns = t;
+    p.pos = Geodetic{v[1] * rot::kDegToRad, v[2] * rot::kDegToRad, v[3]};
+    p.v_n = Eigen::Vector3d(v[4], v[5], v[6]);
+    p.a_n = Eigen::Vector3d(v[7], v[8], v[9]);
+    p.omega_nb_b = Eigen::Vector3d(v[10], v[11], v[12]);
+    p.q_nb = Eigen::Quaterniond(v[13], v[14], v[15], v[16]).normalized();
+    a_ = b_;
+    b_ = p;
+    return true;
+  }
+  eof_ = true;
+  return false;
+}
+
+std::optional<TrajectoryPoint> TruthCsvReader::at(TimeNs t_ns) {
+  while (!b_ || b_->t_ns < t_ns) {
+    if (!advance()) return std::nullopt;
+  }
+  if (b_->t_ns == t_ns) return b_;
+  if (!a_ || a_->t_ns > t_ns) return std::nullopt;
+  return filters::interpolate_truth(*a_, *b_, t_ns);
+}
+
+}  // namespace shipnav::io
