@@ -42,6 +42,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   register_demo_command(app, table);
   register_simulate_command(app, table);
   register_check_config_command(app, table);
+  register_init_command(app, table);
 #ifdef SHIPNAV_HAVE_DDS
   register_echo_command(app, table);
 #endif

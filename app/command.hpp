@@ -55,6 +55,7 @@ std::shared_ptr<ConfigArgs> add_config_options(CLI::App* sub, bool required = fa
 void register_demo_command(CLI::App& app, CommandTable& table);
 void register_simulate_command(CLI::App& app, CommandTable& table);
 void register_check_config_command(CLI::App& app, CommandTable& table);
+void register_init_command(CLI::App& app, CommandTable& table);
 #ifdef SHIPNAV_HAVE_DDS
 void register_echo_command(CLI::App& app, CommandTable& table);
 #endif

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -166,6 +167,30 @@ Found find_path(const YAML::Node& root, const std::string& path) {
     cur.reset(f.value);
   }
   return Found{};
+}
+
+/// Entry names of a KeyType::kStringMap value.
+bool valid_map_name(const std::string& name) {
+  if (name.empty()) return false;
+  const auto c0 = static_cast<unsigned char>(name[0]);
+  if (!(std::isalpha(c0) || name[0] == '_')) return false;
+  for (const char ch : name) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (!(std::isalnum(u) || ch == '_' || ch == '.' || ch == '-')) return false;
+  }
+  return true;
+}
+
+/// The kStringMap key that `path` is an entry of ("init.params.cutoff_hz" -> "init.params"), or "".
+std::string string_map_of(const std::string& path) {
+  for (const KeyInfo& k : config_schema()) {
+    if (k.type == KeyType::kStringMap && path.size() > k.path.size() + 1 &&
+        path.compare(0, k.path.size(), k.path) == 0 && path[k.path.size()] == '.' &&
+        valid_map_name(path.substr(k.path.size() + 1))) {
+      return k.path;
+    }
+  }
+  return {};
 }
 
 class Loader {
@@ -380,7 +405,8 @@ class Loader {
       const std::string value_text = text.substr(eq + 1);
       overrides_.push_back(Override{path, text});
 
-      const bool known = t.leaves.count(path) || t.lists.count(path) || t.sections.count(path);
+      const std::string map_key = string_map_of(path);
+      const bool known = t.leaves.count(path) || t.lists.count(path) || t.sections.count(path) || !map_key.empty();
       if (!known || path.find('[') != std::string::npos) {
         if (path.find('[') != std::string::npos) {
           add(path,
@@ -402,7 +428,8 @@ class Loader {
       }
       if (!root.IsDefined() || root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
       if (!root.IsMap()) continue;  // reported by load()
-      const std::vector<std::string> comps = split_path(path);
+      std::vector<std::string> comps = split_path(map_key.empty() ? path : map_key);
+      if (!map_key.empty()) comps.push_back(path.substr(map_key.size() + 1));  // the entry name may contain dots
       YAML::Node cur(root);
       bool ok = true;
       std::string walked;
@@ -575,6 +602,35 @@ class Loader {
           return std::nullopt;
         }
         return finish(k, Value{node.Scalar()}, shown, mark);
+      }
+      case KeyType::kStringMap: {
+        if (node.IsNull()) return finish(k, Value{std::map<std::string, std::string>{}}, shown, mark);
+        if (!node.IsMap()) {
+          add(shown, "expected a mapping of names to scalars, got " + describe(node), mark);
+          return std::nullopt;
+        }
+        std::map<std::string, std::string> out;
+        bool ok = true;
+        for (auto it = node.begin(); it != node.end(); ++it) {
+          const YAML::Node key(it->first);
+          const YAML::Node value(it->second);
+          const std::string name = key.IsScalar() ? key.Scalar() : std::string();
+          if (!valid_map_name(name)) {
+            add(shown, "entry names must match [A-Za-z_][A-Za-z0-9_.-]*, got " + describe(key), key.Mark());
+            ok = false;
+            continue;
+          }
+          const std::string entry = shown + "." + name;
+          if (!value.IsScalar()) {
+            add(entry, "expected a scalar (number, bool or text), got " + describe(value), key.Mark());
+            ok = false;
+          } else if (!out.emplace(name, value.Scalar()).second) {
+            add(entry, "duplicate key", key.Mark());
+            ok = false;
+          }
+        }
+        if (!ok) return std::nullopt;
+        return finish(k, Value{out}, shown, mark);
       }
       case KeyType::kRecordList: break;
     }

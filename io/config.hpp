@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/filter_settings.hpp"
+#include "init/init_config.hpp"
 #include "io/dds_config.hpp"
 #include "nav/simulator.hpp"
 
@@ -42,6 +43,7 @@ struct Config {
   DdsConfig dds;                  ///< YAML `dds` (io/dds_config.hpp)
 };
   FilterSettings filter;          ///< YAML `filter` (+ the sensor-derived members, see assemble_filter)
+  init::InitConfig init;          ///< YAML `init` (init/init_config.hpp)
 
 /// One problem found in a configuration.
 struct ConfigIssue {

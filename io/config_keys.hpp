@@ -180,6 +180,15 @@ class Keys {
     return k;
   }
 
+  /// A free-form mapping of names to scalar text (KeyType::kStringMap); default: empty.
+  KeyInfo& string_map(const std::string& name, std::string doc, Ref<std::map<std::string, std::string>> ref) {
+    KeyInfo& k = add(name, KeyType::kStringMap, std::move(doc));
+    k.default_value = Value{std::map<std::string, std::string>{}};
+    k.set = [ref](Config& c, std::size_t, const Value& v) { ref(c) = std::get<std::map<std::string, std::string>>(v); };
+    k.get = [ref](const Config& c, std::size_t) -> Value { return ref(const_cast<Config&>(c)); };
+    return k;
+  }
+
   template <class T>
   RecordFields<T> list(const std::string& name, std::string doc, Ref<std::vector<T>> ref);
 
@@ -279,6 +288,7 @@ void speed_log_keys(Keys& k);
 void simulation_keys(Keys& k);
 void dds_keys(Keys& k);
 void filter_keys(Keys& k);
+void init_keys(Keys& k);
 
 /// An outage list "<name>: [{start_s, end_s}, ...]" of a sensor (shared by the sensor sections).
 void add_outages(Keys& keys, const std::string& sensor, Ref<std::vector<OutageWindow>> ref);

@@ -90,6 +90,7 @@ std::string KeyInfo::type_text() const {
     case KeyType::kTimestamp: return "ISO-8601 UTC";
     case KeyType::kRecordList: return "list";
     case KeyType::kString: return "string";
+    case KeyType::kStringMap: return "mapping of scalars";
   }
   return "?";
 }
@@ -109,6 +110,16 @@ std::string format_value(const KeyInfo& key, const Value& value) {
     case KeyType::kEnum: return std::get<std::string>(value);
     case KeyType::kTimestamp: return "\"" + format_iso8601_utc(std::get<std::int64_t>(value)) + "\"";
     case KeyType::kRecordList: return std::get<std::int64_t>(value) == 0 ? "[]" : "(list)";
+    case KeyType::kStringMap: {
+      // Flow mapping; the texts double-quoted as kString values (they read back as the same text).
+      KeyInfo text_key;
+      text_key.type = KeyType::kString;
+      std::string out = "{";
+      for (const auto& [name, text] : std::get<std::map<std::string, std::string>>(value)) {
+        out += (out.size() > 1 ? ", " : "") + name + ": " + format_value(text_key, Value{text});
+      }
+      return out + "}";
+    }
     case KeyType::kString: {
       // YAML double-quoted scalar: backslash escapes for the quote, the backslash and control characters.
       std::string out = "\"";
@@ -463,6 +474,9 @@ const SectionRow kSectionRows[] = {
     {"filter", "the navigation filter (error-state EKF): states, bias model, aids, gates, recovery, health; the "
                "sensor noise, lever arm and latencies come from the sensor sections",
      filter_keys},
+    {"init", "the bias initialization: strategy and its parameters, plugins, window, motion check, attitude source, "
+             "trajectory generator, IMU resampling, time alignment, EKF seed",
+     init_keys},
 };
 
 // Docs of sub-sections (mappings inside a section).

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,6 +29,10 @@ enum class KeyType : std::uint8_t {
   kTimestamp,   ///< ISO-8601 UTC instant, e.g. 2026-01-01T00:00:00Z (Value: std::int64_t ns since 1970)
   kRecordList,  ///< list of mappings whose fields are the keys "<path>[].<field>" (Value: std::int64_t count)
   kString,      ///< free text, e.g. a file path (Value: std::string); printed double-quoted
+  /// Free-form mapping of names to scalars, e.g. a plugin's parameters (Value: std::map<std::string,
+  /// std::string>, the scalars' text); names [A-Za-z_][A-Za-z0-9_.-]*; printed {name: "text", ...};
+  /// `--set path.name=value` sets one entry.
+  kStringMap,
 };
 
 /// Human unit of a key and its conversion to SI: si = human * num / den. Either factor may be 1, so that
@@ -54,7 +59,8 @@ struct Range {
 };
 
 /// A key's value in its human unit (see KeyType for which alternative is used).
-using Value = std::variant<bool, std::int64_t, std::uint64_t, double, std::vector<double>, std::string>;
+using Value = std::variant<bool, std::int64_t, std::uint64_t, double, std::vector<double>, std::string,
+                           std::map<std::string, std::string>>;
 
 /// One key of the schema.
 struct KeyInfo {
