@@ -40,6 +40,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   // One registration per subcommand (app/cmd_<name>.cpp), in the order `shipnav --help` lists them.
   CommandTable table;
   register_demo_command(app, table);
+  register_run_command(app, table);
   register_simulate_command(app, table);
   register_check_config_command(app, table);
   register_init_command(app, table);

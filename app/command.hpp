@@ -53,6 +53,7 @@ struct ConfigArgs {
 std::shared_ptr<ConfigArgs> add_config_options(CLI::App* sub, bool required = false);
 
 void register_demo_command(CLI::App& app, CommandTable& table);
+void register_run_command(CLI::App& app, CommandTable& table);
 void register_simulate_command(CLI::App& app, CommandTable& table);
 void register_check_config_command(CLI::App& app, CommandTable& table);
 void register_init_command(CLI::App& app, CommandTable& table);

@@ -211,9 +211,9 @@ RunSummary run_navigation(const RunOptions& options) {
   std::optional<io::MergedSample> pending = merger.next();
   const TimeNs t0 = pending ? pending->t_ns : 0;
   sum.first_sample_ns = t0;
-  // NOTE: with live input a sample is held for this long of (scaled) wall time before it is delivered, so
-  // that datagrams stamped at the same instant, which travel through the network, are merged before it.
-  const double hold_s = udp ? 0.2 : 0.0;
+  // NOTE: with live input a sample is held for input.udp.hold_s of wall time before it is delivered, so that
+  // datagrams stamped at the same instant, which travel through the network, are merged before it.
+  const double hold_s = udp ? in.udp.hold_s : 0.0;
   auto last_udp = Clock::now();
   for (;;) {
     if (options.stop && options.stop->load(std::memory_order_relaxed)) {

@@ -1,5 +1,6 @@
 #include "io/config.hpp"
 
+#include <stdexcept>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -226,6 +227,21 @@ class Loader {
       std::string msg = cfg.filter.ekf.validate();
       if (msg.empty()) msg = cfg.filter.alignment.validate();
       if (!msg.empty()) add("filter", msg, mark_of(root, "filter"));
+      // Cross-field rules of the other sections (their validate() names the field).
+      const auto section_check = [&](const char* path, const auto& check) {
+        try {
+          check();
+        } catch (const std::invalid_argument& e) {
+          add(path, e.what(), mark_of(root, path));
+        }
+      };
+      section_check("init", [&] { cfg.init.validate(); });
+      section_check("init.xy", [&] {
+        const std::string m = cfg.init_xy.validate();
+        if (!m.empty()) throw std::invalid_argument(m);
+      });
+      section_check("output", [&] { cfg.output.validate(); });
+      section_check("dds", [&] { cfg.dds.validate(); });
     }
     if (!issues_.empty()) throw ConfigError(issues_);
     return cfg;
@@ -867,6 +883,14 @@ std::string to_yaml(const Config& cfg, const YamlOptions& options) {
     const auto n = static_cast<std::size_t>(std::get<std::int64_t>(k.get(cfg, 0)));
     if (n == 0) {
       emit_line(out, indent + k.name() + ": []", comment);
+      if (options.comments) {
+        // Show the element layout, so an empty list still documents its fields.
+        std::string fields;
+        for (const KeyInfo& f : config_schema()) {
+          if (f.list_path == k.path) fields += (fields.empty() ? "" : ", ") + f.name() + ": <" + f.type_text() + ">";
+        }
+        out << indent << "# e.g. " << k.name() << ": [{" << fields << "}]\n";
+      }
       continue;
     }
     emit_line(out, indent + k.name() + ":", comment);

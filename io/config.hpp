@@ -16,7 +16,10 @@
 
 #include "io/filter_settings.hpp"
 #include "init/init_config.hpp"
+#include "io/input_config.hpp"
 #include "io/dds_config.hpp"
+#include "io/output_config.hpp"
+#include "init/xy_config.hpp"
 #include "nav/simulator.hpp"
 
 namespace shipnav::io {
@@ -40,10 +43,13 @@ struct Config {
   HeadingSimConfig gyrocompass;   ///< YAML `gyrocompass`
   SpeedLogSimConfig speed_log;    ///< YAML `speed_log`
   SimulatorConfig simulation;     ///< YAML `simulation` + copies of the sensor blocks
-  DdsConfig dds;                  ///< YAML `dds` (io/dds_config.hpp)
-};
   FilterSettings filter;          ///< YAML `filter` (+ the sensor-derived members, see assemble_filter)
   init::InitConfig init;          ///< YAML `init` (init/init_config.hpp)
+  init::XyRefineConfig init_xy;   ///< YAML `init.xy` (init/xy_config.hpp)
+  InputConfig input;              ///< YAML `input` (io/input_config.hpp)
+  OutputConfig output;            ///< YAML `output` (io/output_config.hpp)
+  DdsConfig dds;                  ///< YAML `dds` (io/dds_config.hpp)
+};
 
 /// One problem found in a configuration.
 struct ConfigIssue {

@@ -287,8 +287,11 @@ void gyrocompass_keys(Keys& k);
 void speed_log_keys(Keys& k);
 void simulation_keys(Keys& k);
 void dds_keys(Keys& k);
+void output_keys(Keys& k);
 void filter_keys(Keys& k);
 void init_keys(Keys& k);
+void init_xy_keys(Keys& k);
+void input_keys(Keys& k);
 
 /// An outage list "<name>: [{start_s, end_s}, ...]" of a sensor (shared by the sensor sections).
 void add_outages(Keys& keys, const std::string& sensor, Ref<std::vector<OutageWindow>> ref);

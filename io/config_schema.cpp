@@ -89,8 +89,8 @@ std::string KeyInfo::type_text() const {
     }
     case KeyType::kTimestamp: return "ISO-8601 UTC";
     case KeyType::kRecordList: return "list";
-    case KeyType::kString: return "string";
     case KeyType::kStringMap: return "mapping of scalars";
+    case KeyType::kString: return "string";
   }
   return "?";
 }
@@ -470,18 +470,38 @@ const SectionRow kSectionRows[] = {
     {"speed_log", "the speed log (off by default)", speed_log_keys},
     {"simulation", "the simulated voyage: seed, duration, start, manoeuvres, sea state, injected biases",
      simulation_keys},
-    {"dds", "the Fast DDS sink: domain, transport, topics with rate limits and QoS, ROS 2 topics, security", dds_keys},
     {"filter", "the navigation filter (error-state EKF): states, bias model, aids, gates, recovery, health; the "
                "sensor noise, lever arm and latencies come from the sensor sections",
      filter_keys},
     {"init", "the bias initialization: strategy and its parameters, plugins, window, motion check, attitude source, "
              "trajectory generator, IMU resampling, time alignment, EKF seed",
      init_keys},
+    {"init.xy", "X/Y accelerometer refinement by altitude-drift minimisation: method, residual, Ceres, grid, guard",
+     init_xy_keys},
+    {"input", "what `shipnav run` reads: recorded IMU CSV and NMEA files, a truth file, a live UDP port", input_keys},
+    {"output", "files and NMEA output of a run: directory, navigation CSV, KML/GPX tracks, NMEA log and UDP", output_keys},
+    {"dds", "the Fast DDS sink: domain, transport, topics with rate limits and QoS, ROS 2 topics, security", dds_keys},
 };
 
 // Docs of sub-sections (mappings inside a section).
 const std::pair<const char*, const char*> kSubSectionDocs[] = {
     {"imu.noise", "IMU errors; per-axis keys take one number (all axes) or [x, y, z] in body FRD"},
+    {"filter.bias_model", "stochastic model of the bias (and scale-factor) states"},
+    {"filter.initial_sigma", "1-sigma of the initial state (before initialization seeds the biases)"},
+    {"filter.alignment", "initial attitude and velocity from the data on a moving ship"},
+    {"filter.gnss", "GNSS position / velocity aiding, gates, recovery and spoofing hold"},
+    {"filter.heading", "gyrocompass heading aiding"},
+    {"filter.speed_log", "speed log aiding (when speed_log.enabled)"},
+    {"filter.hull", "zero lateral / vertical hull velocity pseudo-measurements"},
+    {"filter.height", "external height aiding"},
+    {"filter.sanity", "plausibility limits of the inputs"},
+    {"filter.health", "mode timeouts and missing-aid alerts"},
+    {"filter.mechanization", "strapdown mechanization switches"},
+    {"input.imu", "the IMU CSV layout: columns, units, axis mapping, mounting, clock offset"},
+    {"input.udp", "live NMEA over UDP (plain or IEC 61162-450)"},
+    {"output.nmea", "NMEA 0183 output of the navigation solution"},
+    {"output.nmea.udp", "NMEA output over UDP"},
+    {"output.nmea.rates", "output rate of each sentence (0: off)"},
     {"gnss.ppp", "PPP mode only: the slowly varying position error and the reported quality"},
     {"simulation.start", "where and how the voyage starts"},
     {"simulation.voyage", "manoeuvre limits and the legs of the voyage"},

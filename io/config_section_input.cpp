@@ -106,6 +106,9 @@ void input_keys(Keys& k) {
   u.number("idle_timeout_s", kSec, open_closed(0.0, 86400.0), 5.0,
            "the run ends when the files are done and no datagram arrived for this long",
            SHIPNAV_CFG(input.udp.idle_timeout_s));
+  u.number("hold_s", kSec, closed(0.0, 60.0), 0.2,
+           "deliver each sample this long after it is due, so that datagrams of the same instant arrive first",
+           SHIPNAV_CFG(input.udp.hold_s));
 }
 
 }  // namespace shipnav::io::schema

@@ -20,6 +20,9 @@ struct UdpInputConfig {
   int port = 10110;                        ///< plain NMEA (OpenCPN) default; IEC 61162-450 datagrams also accepted
   std::string multicast_group;             ///< empty: unicast / broadcast
   double idle_timeout_s = 5.0;             ///< the run ends when every file is done and UDP was silent this long
+  /// A sample is delivered this long (wall time) after its due time, so that datagrams stamped at the same
+  /// instant, which travel through the network, are merged before it [s].
+  double hold_s = 0.2;
 };
 
 struct InputConfig {

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the parts of the config reference that come from the schema: the generated tables of
-# docs/CONFIG.md, and configs/default.yaml's missing top-level sections (appended as `check-config --annotate`
-# prints them; existing sections are hand-annotated with examples and are left as they are, so a changed key
-# in an existing section is edited by hand). Run after adding or changing a config key;
+# docs/CONFIG.md, and configs/default.yaml's sections after `simulation` (as `check-config --annotate` prints
+# them; the sensor and simulation sections are hand-annotated with examples and stay as they are, so a changed
+# key there is edited by hand). Run after adding or changing a config key;
 # tests/io/config_test.cpp fails while they are out of date.
 # Usage: scripts/regen_config_reference.sh [BUILD_DIR]   (default build/)
 set -euo pipefail
@@ -28,11 +28,14 @@ def sections(text):
             end -= 1
         out[lines[j].split(":")[0]] = "\n".join(lines[k:end])
     return out
+# The sensor and simulation sections are annotated by hand (examples, commented alternatives); every later
+# section is replaced by its generated text.
+HAND = ["schema_version", "imu", "gnss", "gyrocompass", "speed_log", "simulation"]
 have = sections(cur)
-add = [block for name, block in sections(gen).items() if name not in have]
-if add:
-    cur = cur.rstrip("\n") + "\n\n" + "\n\n".join(add) + "\n"
-    open("configs/default.yaml", "w").write(cur)
+head = cur[: cur.index(have["schema_version"])]
+out = [have[n] for n in HAND if n in have]
+out += [block for name, block in sections(gen).items() if name not in HAND]
+open("configs/default.yaml", "w").write(head + "\n\n".join(out) + "\n")
 PY
 rm -f configs/default.yaml.generated
 

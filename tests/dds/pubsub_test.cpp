@@ -241,7 +241,8 @@ TEST(DdsPubSub, StuckReaderNeverSlowsPublishAndTheOldestIsDropped) {
     return s[DdsTopic::kNavState].published + s[DdsTopic::kNavState].write_failures +
                s[DdsTopic::kNavState].dropped == static_cast<std::uint64_t>(kN);
   }, 10.0));
-  EXPECT_GE(got.load(), 1);
+  // Delivery to the released reader is asynchronous (its listener thread): wait for it, do not sample once.
+  EXPECT_TRUE(wait_until([&] { return got.load() >= 1; }, 5.0));
 }
 
 }  // namespace

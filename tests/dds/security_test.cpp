@@ -1,6 +1,8 @@
 // DDS Security (PKI-DH authentication, access control, AES-GCM) with the test CA of scripts/dds_certs.sh.
 // Domains 120-129, SHM transport.
 #include <gtest/gtest.h>
+
+#include <memory>
 #include <unistd.h>
 
 #include <algorithm>
@@ -102,12 +104,18 @@ TEST_F(DdsSecurity, ParticipantWithoutIdentityReceivesNothing) {
   EXPECT_EQ(anonymous.size(), 0u);
   EXPECT_EQ(nobody.matched_writers(DdsTopic::kNavState), 0u);
   EXPECT_EQ(sink.matched_readers(DdsTopic::kNavState), 1u);
-  // The rogue identity (untrusted CA) does not get in either.
+  // The rogue identity (untrusted CA) does not get in either. Fast DDS 2.9 may already refuse to create its
+  // participant (its permissions are signed by the ship's CA, which does not sign its identity); either way it
+  // receives nothing.
   Received rogue_rx;
-  DdsSubscriber outsider(rogue(121), kNavOnly, rogue_rx.callback());
-  for (int i = 0; i < 25; ++i) {
-    sink.publish(dds_test::make_solution(2'000'000'000 + TimeNs{i} * 10'000'000));
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  try {
+    DdsSubscriber outsider(rogue(121), kNavOnly, rogue_rx.callback());
+    for (int i = 0; i < 25; ++i) {
+      sink.publish(dds_test::make_solution(2'000'000'000 + TimeNs{i} * 10'000'000));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (const DdsError&) {
+    // refused locally: cannot participate at all
   }
   EXPECT_EQ(rogue_rx.size(), 0u);
   EXPECT_EQ(sink.matched_readers(DdsTopic::kNavState), 1u);
@@ -120,14 +128,20 @@ TEST_F(DdsSecurity, NoPublishPermissionMeansNoInjectedNavState) {
   ASSERT_TRUE(engine.wait_for_readers(DdsTopic::kNavState, 1, kMatchTimeoutS));
   // A valid identity without publish permission: access control refuses its writers.
   EXPECT_THROW(DdsSink intruder(secure(122, "intruder")), DdsError);
-  // An outsider whose own (untrusted) CA grants it everything: its writer exists locally, but the display
-  // never authenticates it, so its spoofed samples (marked by their time) never arrive.
+  // An outsider whose own (untrusted) CA grants it everything: either Fast DDS refuses its participant
+  // locally, or its writer exists but the display never authenticates it; its spoofed samples (marked by
+  // their time) never arrive.
   constexpr TimeNs kSpoof = 4'242'424'242;
-  DdsSink spoofer(rogue(122));
+  std::unique_ptr<DdsSink> spoofer;
+  try {
+    spoofer = std::make_unique<DdsSink>(rogue(122));
+  } catch (const DdsError&) {
+    // refused locally
+  }
   const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(1500);
   int i = 0;
   while (std::chrono::steady_clock::now() < end) {
-    spoofer.publish(dds_test::make_solution(kSpoof));
+    if (spoofer) spoofer->publish(dds_test::make_solution(kSpoof));
     engine.publish(dds_test::make_solution(1'000'000'000 + TimeNs{i++} * 10'000'000));
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -135,7 +149,9 @@ TEST_F(DdsSecurity, NoPublishPermissionMeansNoInjectedNavState) {
   ASSERT_TRUE(wait_until([&] { return r.size() >= static_cast<std::size_t>(i); }, 5.0));
   EXPECT_EQ(r.count(kSpoof), 0u);
   EXPECT_EQ(display.matched_writers(DdsTopic::kNavState), 1u);
-  EXPECT_EQ(spoofer.matched_readers(DdsTopic::kNavState), 0u);
+  if (spoofer) {
+    EXPECT_EQ(spoofer->matched_readers(DdsTopic::kNavState), 0u);
+  }
 }
 
 }  // namespace

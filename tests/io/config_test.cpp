@@ -801,6 +801,46 @@ simulation:
   EXPECT_THAT(y, HasSubstr("latency_ms: 33.3\n"));
 }
 
+/// A random human value of a ranged number / vector key: uniform in its range, random decimal length.
+std::string random_value_text(const KeyInfo& k, std::mt19937_64& rng) {
+  double lo = k.range->min;
+  double hi = k.range->max;
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::uniform_int_distribution<int> digits(1, 17);
+  auto draw = [&]() {
+    double v = u(rng);
+    if (!k.range->contains(v)) v = 0.5 * (lo + hi);
+    std::ostringstream s;
+    s.precision(digits(rng));
+    s << v;
+    double parsed = 0.0;
+    // keep only drawn texts that still lie inside the range after rounding to the chosen digits
+    if (config_text::parse_number(s.str(), parsed) != config_text::NumberParse::kOk ||
+        !k.range->contains(parsed)) {
+      return config_text::format_number(0.5 * (lo + hi));
+    }
+    return s.str();
+  };
+  std::string value;
+  if (k.type == KeyType::kNumber) {
+    value = draw();
+  } else {
+    value = "[";
+    for (std::size_t i = 0; i < k.size; ++i) value += (i ? ", " : "") + draw();
+    value += "]";
+  }
+  return value;
+}
+
+/// The sections whose keys the all-keys-at-once property test draws together (their cross-key rules are
+/// skipped by name there); the later sections have validate() rules across keys and get one key at a time.
+bool in_sensor_or_simulation_section(const std::string& path) {
+  for (const char* s : {"imu.", "gnss.", "gyrocompass.", "speed_log.", "simulation."}) {
+    if (path.rfind(s, 0) == 0) return true;
+  }
+  return path.find('.') == std::string::npos;
+}
+
 TEST(ConfigRoundTrip, RandomValuesOfEveryNumericKeyReloadExactly) {
   // Property test over the schema: random human values (uniform in each key's range, random decimal
   // length) -> load -> to_yaml -> load gives bit-identical SI values for every key.
@@ -818,32 +858,8 @@ TEST(ConfigRoundTrip, RandomValuesOfEveryNumericKeyReloadExactly) {
           k.path.rfind("simulation.sea_state.period", 0) == 0) {
         continue;  // cross-key constraints
       }
-      double lo = k.range->min;
-      double hi = k.range->max;
-      std::uniform_real_distribution<double> u(lo, hi);
-      std::uniform_int_distribution<int> digits(1, 17);
-      auto draw = [&]() {
-        double v = u(rng);
-        if (!k.range->contains(v)) v = 0.5 * (lo + hi);
-        std::ostringstream s;
-        s.precision(digits(rng));
-        s << v;
-        double parsed = 0.0;
-        // keep only drawn texts that still lie inside the range after rounding to the chosen digits
-        if (config_text::parse_number(s.str(), parsed) != config_text::NumberParse::kOk ||
-            !k.range->contains(parsed)) {
-          return config_text::format_number(0.5 * (lo + hi));
-        }
-        return s.str();
-      };
-      std::string value;
-      if (k.type == KeyType::kNumber) {
-        value = draw();
-      } else {
-        value = "[";
-        for (std::size_t i = 0; i < k.size; ++i) value += (i ? ", " : "") + draw();
-        value += "]";
-      }
+      if (!in_sensor_or_simulation_section(k.path)) continue;
+      const std::string value = random_value_text(k, rng);
       overrides.push_back(k.path + "=" + value);
     }
     Config c;
@@ -859,6 +875,35 @@ TEST(ConfigRoundTrip, RandomValuesOfEveryNumericKeyReloadExactly) {
       return;
     }
   }
+}
+
+
+TEST(ConfigRoundTrip, RandomValueOfEachKeyOfTheLaterSectionsReloadsExactly) {
+  // One key at a time (the others at their defaults): a draw that breaks a cross-field rule of the section
+  // (reported at the section, not at the key) is skipped; what loads must reload bit-identically.
+  std::mt19937_64 rng(20261213);
+  int tested = 0;
+  for (const KeyInfo& k : config_schema()) {
+    if (!k.list_path.empty() || !k.emit || !k.range || in_sensor_or_simulation_section(k.path)) continue;
+    if (k.type != KeyType::kNumber && k.type != KeyType::kVector) continue;
+    for (int trial = 0; trial < 3; ++trial) {
+      const std::string value = random_value_text(k, rng);
+      Config c;
+      try {
+        c = load_config_string("", "random", {k.path + "=" + value});
+      } catch (const ConfigError& e) {
+        for (const ConfigIssue& i : e.issues()) {
+          ASSERT_NE(i.path, k.path) << "an in-range value was refused: " << k.path << "=" << value << ": " << e.what();
+        }
+        continue;
+      }
+      const Config d = load_config_string(to_yaml(c), "to_yaml");
+      expect_config_same(c, d);
+      ASSERT_FALSE(::testing::Test::HasFailure()) << k.path << "=" << value;
+      ++tested;
+    }
+  }
+  EXPECT_GT(tested, 100);
 }
 
 // ---- example configs -------------------------------------------------------------------------------------------

@@ -432,7 +432,9 @@ TEST(NmeaOutputUdp, SendErrorsAreCountedNotThrown) {
   EXPECT_NO_THROW(out.push(solution(kT0)));
   EXPECT_EQ(out.status().udp.errors, 1u);
   EXPECT_FALSE(out.status().udp.ok);
-  EXPECT_EQ(out.status().udp.last_errno, EACCES);
+  // EACCES (no SO_BROADCAST) normally; ENETUNREACH inside a network namespace with only loopback (CI).
+  EXPECT_TRUE(out.status().udp.last_errno == EACCES || out.status().udp.last_errno == ENETUNREACH)
+      << out.status().udp.last_errno;
   EXPECT_EQ(out.status().udp.dropped_lines, 1u);
   EXPECT_EQ(out.status().sentences[0], 1u);
 }
