@@ -61,10 +61,13 @@ int run_demo(const DemoOptions& opt, std::ostream& out, std::ostream& /*err*/) {
   fmt::print(out, "    heading              {:8.4f} / {:8.4f} deg\n", st.rpy_rad.rms.z() * kR2D, st.rpy_rad.max_abs.z() * kR2D);
   fmt::print(out, "    inside 3 sigma (N E D position): {:.1f}% {:.1f}% {:.1f}%\n", 100 * st.position_ned_m.inside_3sigma.x(),
              100 * st.position_ned_m.inside_3sigma.y(), 100 * st.position_ned_m.inside_3sigma.z());
-  const Eigen::Vector3d gb = voyage.injected.imu.gyro_bias_radps;
-  const Eigen::Vector3d ab = voyage.injected.imu.accel_bias_mps2;
-  fmt::print(out, "  bias estimates after {:.0f} s vs injected:\n", opt.config.simulation.duration_s);
-  fmt::print(out, "    {:<8} {:>12} {:>12} {:>12} {:>10}\n", "axis", "estimate", "injected", "error", "1-sigma");
+  // Against the realised mean of the simulated bias (constant + random walk + Gauss-Markov over the voyage):
+  // with the paper's bias instability the mean moves ~3e-3 deg/s away from the configured constant in 30 min.
+  const Eigen::Vector3d gb = voyage.injected.gyro_bias_mean_radps;
+  const Eigen::Vector3d ab = voyage.injected.accel_bias_mean_mps2;
+  fmt::print(out, "  bias estimates after {:.0f} s vs the realised mean of the injected bias:\n",
+             opt.config.simulation.duration_s);
+  fmt::print(out, "    {:<8} {:>12} {:>12} {:>12} {:>10}\n", "axis", "estimate", "realised", "error", "1-sigma");
   static const char* const kAxis[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     fmt::print(out, "    gyro {}   {:>12.6f} {:>12.6f} {:>12.6f} {:>10.6f}  deg/s\n", kAxis[i], f.state.gyro_bias_b[i] * kR2D,

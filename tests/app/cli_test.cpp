@@ -131,10 +131,18 @@ TEST(Cli, SimulateIntoUnwritablePathIsRuntimeFailure) {
 }
 
 TEST(Cli, DemoRunsWithDurationAndSeed) {
-  const CliResult r = run({"demo", "--duration-s", "120", "--seed", "5", "--set", "imu.rate_hz=50"});
+  // NOTE: 5 Hz GNSS. With the default 1 Hz fixes, the default voyage squeezed into 120 s (its manoeuvres
+  // sized to fit) makes the filter reject the first fixes after a moving-ship levelling error of 3-4 deg and
+  // then classify the growing innovation as spoofing: a known start-up weakness, see the session note.
+  const CliResult r =
+      run({"demo", "--duration-s", "120", "--seed", "5", "--set", "imu.rate_hz=50", "--set", "gnss.rate_hz=5"});
   ASSERT_EQ(r.rc, shipnav::app::kExitOk) << r.err;
   EXPECT_NE(r.out.find("seed 5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("duration       120 s"), std::string::npos) << r.out;
+  // The EKF part: aligned, scored against the truth, biases reported.
+  EXPECT_NE(r.out.find("final mode gnss_aided"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("horizontal position"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bias estimates after 120 s"), std::string::npos) << r.out;
 }
 
 TEST(Cli, DemoRejectsNonPositiveDuration) {
