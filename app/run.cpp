@@ -45,12 +45,6 @@ class Decimator {
   std::optional<TimeNs> last_;
 };
 
-struct Inputs {
-  std::vector<std::unique_ptr<io::ImuCsvFileSource>> imu;  // owned elsewhere by the merger; raw view kept
-  std::vector<std::unique_ptr<io::NmeaFileSources>> nmea;
-  std::string truth_path;
-};
-
 /// A live sample from UDP waiting to be merged (ordered by time, then arrival).
 struct Live {
   TimeNs t = 0;
@@ -101,10 +95,11 @@ RunSummary run_navigation(const RunOptions& options) {
   merger.add(std::move(imu_src));  // first: at equal times the filter predicts before it updates
   io::NmeaStreamOptions nopt;
   nopt.parse.checksum = in.nmea_checksum;
-  std::vector<std::unique_ptr<io::NmeaFileSources>> nmea;
+  std::vector<const io::NmeaFileSource*> nmea;  // owned by the merger, which outlives the loop
   for (const auto& p : nmea_paths) {
-    nmea.push_back(std::make_unique<io::NmeaFileSources>(p, nopt));
-    for (auto& s : nmea.back()->sources()) merger.add(std::move(s));
+    auto src = std::make_unique<io::NmeaFileSource>(p, nopt);
+    nmea.push_back(src.get());
+    merger.add(std::move(src));
   }
   std::optional<io::TruthCsvReader> truth;
   if (!truth_path.empty()) truth.emplace(truth_path);
@@ -278,7 +273,7 @@ RunSummary run_navigation(const RunOptions& options) {
     const io::ImuCsvReport& r = imu_view->report();
     sum.inputs.push_back({r.source, r.accepted, r.rejected, r.summary()});
   }
-  for (const auto& n : nmea) {
+  for (const io::NmeaFileSource* n : nmea) {
     const io::NmeaStreamReport& r = n->report();
     sum.inputs.push_back({r.source, r.accepted, r.rejected, r.summary()});
   }

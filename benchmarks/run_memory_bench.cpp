@@ -19,9 +19,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/config.hpp"
-#include "io/voyage_writer.hpp"
-#include "nav/simulator.hpp"
 
 extern char** environ;
 
@@ -31,45 +28,51 @@ namespace fs = std::filesystem;
 
 std::map<int, double> g_peak_mib;
 
+/// Runs the shipnav binary with `args` (stdout to /dev/null); returns its exit status and fills *ru.
+int spawn_shipnav(std::vector<std::string> args, rusage* ru) {
+  const std::string bin = std::string(SHIPNAV_BINARY_DIR) + "/app/shipnav";
+  args.insert(args.begin(), bin);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  wait4(pid, &status, 0, ru);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The voyage files, written by `shipnav simulate` in its own process.
+/// NOTE: not simulated here: posix_spawn children share the parent's pages until exec, and ru_maxrss of the
+/// child would then count a parent holding a 4-hour voyage in memory.
 fs::path prepare(int hours) {
   const fs::path dir = fs::temp_directory_path() / ("shipnav_run_memory_" + std::to_string(hours) + "h");
   if (fs::exists(dir / "voyage/imu.csv")) return dir;
   fs::remove_all(dir);
-  const shipnav::io::Config cfg = shipnav::io::load_config_string(
-      "", "bench",
-      {"simulation.duration_s=" + std::to_string(hours * 3600), "imu.rate_hz=200", "gnss.rate_hz=5",
-       "gyrocompass.rate_hz=10", "simulation.truth_rate_hz=10"});
-  const shipnav::SimulatedVoyage v = shipnav::simulate_voyage(cfg.simulation);
-  shipnav::io::write_voyage(v, (dir / "voyage").string());
+  rusage ru{};
+  spawn_shipnav({"simulate", "--out", (dir / "voyage").string(), "--set",
+                 "simulation.duration_s=" + std::to_string(hours * 3600), "--set", "imu.rate_hz=200", "--set",
+                 "gnss.rate_hz=5", "--set", "gyrocompass.rate_hz=10"},
+                &ru);
   return dir;
 }
 
 void BM_RunPeakMemory(benchmark::State& state) {
   const int hours = static_cast<int>(state.range(0));
   const fs::path dir = prepare(hours);
-  const std::string bin = std::string(SHIPNAV_BINARY_DIR) + "/app/shipnav";
   double wall_s = 0.0;
   long peak_kib = 0;
   for (auto _ : state) {
-    std::vector<std::string> args = {bin, "run", "--voyage", (dir / "voyage").string(), "--out", (dir / "out").string()};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-    const auto t0 = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    if (posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ) != 0) {
-      state.SkipWithError("cannot start shipnav");
-      return;
-    }
-    posix_spawn_file_actions_destroy(&fa);
-    int status = 0;
     rusage ru{};
-    wait4(pid, &status, 0, &ru);
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rc = spawn_shipnav({"run", "--voyage", (dir / "voyage").string(), "--out", (dir / "out").string()}, &ru);
     wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (rc != 0) {
       state.SkipWithError("shipnav run failed");
       return;
     }

@@ -1,5 +1,6 @@
 #include "io/recorded_sources.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -46,73 +47,43 @@ std::optional<AnySample> ImuCsvFileSource::next() {
 
 // ---- NMEA ----------------------------------------------------------------------------------------------------
 
-struct NmeaFileSources::State {
-  State(const std::string& path, const NmeaStreamOptions& options) : lines(path), decoder(path, options) {}
-  LineReader lines;
-  NmeaStreamDecoder decoder;
-  bool eof = false;
-  std::deque<AnySample> queue[5];  // gnss, heading, speed log, rate of turn, attitude
+NmeaFileSource::NmeaFileSource(const std::string& path, const NmeaStreamOptions& options, double reorder_window_s)
+    : lines_(path), decoder_(path, options), window_ns_(static_cast<TimeNs>(std::llround(reorder_window_s * 1e9))) {}
 
-  void take() {
-    NmeaSamples s = decoder.take_samples();
-    for (auto& x : s.gnss) queue[0].emplace_back(std::move(x));
-    for (auto& x : s.heading) queue[1].emplace_back(std::move(x));
-    for (auto& x : s.speed_log) queue[2].emplace_back(std::move(x));
-    for (auto& x : s.rate_of_turn) queue[3].emplace_back(std::move(x));
-    for (auto& x : s.attitude) queue[4].emplace_back(std::move(x));
-  }
-
-  std::optional<AnySample> pull(int kind) {
-    std::deque<AnySample>& q = queue[kind];
-    while (q.empty() && !eof) {
-      std::string_view line;
-      if (lines.next(&line)) {
-        decoder.feed_line(line, lines.line_number());
-      } else {
-        decoder.finish();
-        eof = true;
-      }
-      take();
+void NmeaFileSource::take() {
+  NmeaSamples s = decoder_.take_samples();
+  const auto put = [this](auto& v) {
+    for (auto& x : v) {
+      frontier_ = std::max(frontier_, x.t_ns);
+      heap_.push(Item{x.t_ns, seq_++, AnySample(std::move(x))});
     }
-    if (q.empty()) return std::nullopt;
-    AnySample s = std::move(q.front());
-    q.pop_front();
-    return s;
-  }
-};
-
-namespace {
-
-class NmeaKindSource final : public SampleSource {
- public:
-  NmeaKindSource(std::shared_ptr<NmeaFileSources::State> state, int kind, std::string name)
-      : state_(std::move(state)), kind_(kind), name_(std::move(name)) {}
-  std::optional<AnySample> next() override { return state_->pull(kind_); }
-  const std::string& name() const override { return name_; }
-
- private:
-  std::shared_ptr<NmeaFileSources::State> state_;
-  int kind_;
-  std::string name_;
-};
-
-}  // namespace
-
-NmeaFileSources::NmeaFileSources(const std::string& path, const NmeaStreamOptions& options)
-    : state_(std::make_shared<State>(path, options)) {}
-
-NmeaFileSources::~NmeaFileSources() = default;
-
-std::vector<std::unique_ptr<SampleSource>> NmeaFileSources::sources() {
-  static const char* const kNames[5] = {"gnss", "heading", "speed_log", "rate_of_turn", "attitude"};
-  std::vector<std::unique_ptr<SampleSource>> out;
-  for (int k = 0; k < 5; ++k) {
-    out.push_back(std::make_unique<NmeaKindSource>(state_, k, state_->lines.path() + ":" + kNames[k]));
-  }
-  return out;
+  };
+  put(s.gnss);
+  put(s.heading);
+  put(s.speed_log);
+  put(s.rate_of_turn);
+  put(s.attitude);
+  max_buffered_ = std::max(max_buffered_, heap_.size());
 }
 
-const NmeaStreamReport& NmeaFileSources::report() const { return state_->decoder.report(); }
+std::optional<AnySample> NmeaFileSource::next() {
+  for (;;) {
+    if (!heap_.empty() && (eof_ || heap_.top().t <= frontier_ - window_ns_)) {
+      AnySample s = std::move(const_cast<Item&>(heap_.top()).sample);
+      heap_.pop();
+      return s;
+    }
+    if (eof_) return std::nullopt;
+    std::string_view line;
+    if (lines_.next(&line)) {
+      decoder_.feed_line(line, lines_.line_number());
+    } else {
+      decoder_.finish();
+      eof_ = true;
+    }
+    take();
+  }
+}
 
 // ---- truth ---------------------------------------------------------------------------------------------------
 

@@ -3,11 +3,13 @@
 /// @brief Streaming sample sources over recorded files, for `shipnav run`: memory stays bounded (one read block
 /// per file plus the samples decoded but not yet merged), however long the voyage.
 ///   ImuCsvFileSource     IMU CSV (io/imu_csv_reader.hpp options), clock offset to UTC applied
-///   NmeaFileSources      one NMEA log -> five time-ordered sources (gnss, heading, speed log, rate of turn,
-///                        attitude) sharing one io::NmeaStreamDecoder that reads on demand
+///   NmeaFileSource       one NMEA log -> one time-ordered source of every kind in it (a short reorder buffer
+///                        behind the decoder)
 ///   TruthCsvReader       the simulator's truth.csv, read forward, interpolated at a requested time
 /// Every file's rejections are kept in its report (counted by reason, with line numbers).
-#include <deque>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,24 +41,38 @@ class ImuCsvFileSource final : public SampleSource {
   bool done_ = false;
 };
 
-/// One NMEA log read on demand. Call sources() once and add them all to a SampleMerger; the object must
-/// outlive the merge.
-class NmeaFileSources {
+/// One NMEA log read on demand, as one time-ordered source of every kind it holds (GNSS fixes, headings,
+/// speed log, rate of turn, attitude). The decoder emits a GNSS epoch only when the next one starts, so kinds
+/// come out of it slightly out of step: samples wait in a reorder buffer until the file has reached
+/// `reorder_window_s` past them (memory: that window's worth of samples, whatever the file's length). A sample
+/// later than the window is delivered where it stands and the merge counts it as out of order.
+class NmeaFileSource final : public SampleSource {
  public:
-  NmeaFileSources(const std::string& path, const NmeaStreamOptions& options);
-  ~NmeaFileSources();
-  NmeaFileSources(const NmeaFileSources&) = delete;
-  NmeaFileSources& operator=(const NmeaFileSources&) = delete;
-
-  /// The five per-kind sources (named "<path>:gnss", ...), in the order of SampleMerger::add_nmea.
-  std::vector<std::unique_ptr<SampleSource>> sources();
-  /// The decoder's report (complete once every source is exhausted).
-  const NmeaStreamReport& report() const;
-
-  struct State;
+  /// Opens the file (IoError).
+  NmeaFileSource(const std::string& path, const NmeaStreamOptions& options, double reorder_window_s = 5.0);
+  std::optional<AnySample> next() override;
+  const std::string& name() const override { return lines_.path(); }
+  /// The decoder's report (complete once next() returned nullopt).
+  const NmeaStreamReport& report() const { return decoder_.report(); }
+  /// Most samples held in the reorder buffer at once (for the memory test).
+  std::size_t max_buffered() const noexcept { return max_buffered_; }
 
  private:
-  std::shared_ptr<State> state_;
+  struct Item {
+    TimeNs t = 0;
+    std::uint64_t seq = 0;
+    AnySample sample;
+    bool operator>(const Item& o) const { return t != o.t ? t > o.t : seq > o.seq; }
+  };
+  void take();
+  LineReader lines_;
+  NmeaStreamDecoder decoder_;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap_;
+  TimeNs window_ns_;
+  TimeNs frontier_ = std::numeric_limits<TimeNs>::min();
+  std::uint64_t seq_ = 0;
+  std::size_t max_buffered_ = 0;
+  bool eof_ = false;
 };
 
 /// Reads the simulator's truth CSV forward and interpolates it (linear in position / velocity / acceleration /
