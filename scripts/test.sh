@@ -23,7 +23,10 @@ clean_shm
 
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   # Benchmarks are not run under the sanitizers; RelWithDebInfo keeps the suite fast with useful traces.
-  BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo SANITIZE=ON CMAKE_EXTRA="-DSHIPNAV_BUILD_BENCHMARKS=OFF" \
+  # Warnings are enforced (-Werror) by the Release build above; GCC's flow-analysis warnings are unreliable
+  # under ASan instrumentation (false -Wmaybe-uninitialized in std::variant copies), so they do not fail here.
+  BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo SANITIZE=ON \
+    CMAKE_EXTRA="-DSHIPNAV_BUILD_BENCHMARKS=OFF -DSHIPNAV_WERROR=OFF" \
     bash scripts/setup.sh
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
