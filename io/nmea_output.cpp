@@ -18,17 +18,6 @@ namespace {
 
 bool untimed(NavSentence s) { return s == NavSentence::kHdt || s == NavSentence::kThs || s == NavSentence::kRot; }
 
-bool valid_source_id(const std::string& id) {
-  if (id.size() != 6) return false;
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    const char c = id[i];
-    const bool digit = c >= '0' && c <= '9';
-    const bool upper = c >= 'A' && c <= 'Z';
-    if (i < 2 ? !(digit || upper) : !digit) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 NmeaOutputOptions make_nmea_output_options(const OutputConfig& cfg) {
@@ -65,7 +54,7 @@ void NmeaOutputOptions::validate() const {
   if (udp_enabled) {
     if (udp_port == 0) throw std::invalid_argument("NmeaOutputOptions.udp_port must be in 1..65535");
     if (udp_host.empty()) throw std::invalid_argument("NmeaOutputOptions.udp_host is empty");
-    if (udp_format == NmeaUdpFormat::kIec61162_450 && !valid_source_id(udp_source_id)) {
+    if (udp_format == NmeaUdpFormat::kIec61162_450 && !valid_61162_source_id(udp_source_id)) {
       throw std::invalid_argument("NmeaOutputOptions.udp_source_id '" + udp_source_id +
                                   "' is not an IEC 61162-450 source id (2 letters/digits + 4 digits, e.g. IN0001)");
     }

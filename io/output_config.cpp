@@ -14,7 +14,9 @@ void check_range(const char* key, double v, double lo, double hi, const char* un
   }
 }
 
-bool valid_source_id(const std::string& id) {
+}  // namespace
+
+bool valid_61162_source_id(const std::string& id) {
   if (id.size() != 6) return false;
   for (std::size_t i = 0; i < id.size(); ++i) {
     const char c = id[i];
@@ -24,8 +26,6 @@ bool valid_source_id(const std::string& id) {
   }
   return true;
 }
-
-}  // namespace
 
 const char* to_string(NmeaUdpFormat f) noexcept {
   switch (f) {
@@ -65,7 +65,7 @@ void OutputConfig::validate() const {
     throw std::invalid_argument("output.nmea.log_file: '" + nmea.log_file + "' is not a file name");
   }
   if (nmea.udp_enabled && nmea.udp_host.empty()) throw std::invalid_argument("output.nmea.udp.host: empty");
-  if (nmea.udp_enabled && nmea.udp_format == NmeaUdpFormat::kIec61162_450 && !valid_source_id(nmea.udp_source_id)) {
+  if (nmea.udp_enabled && nmea.udp_format == NmeaUdpFormat::kIec61162_450 && !valid_61162_source_id(nmea.udp_source_id)) {
     throw std::invalid_argument("output.nmea.udp.source_id: '" + nmea.udp_source_id +
                                 "' is not an IEC 61162-450 source id (2 letters/digits + 4 digits, e.g. IN0001)");
   }

@@ -15,6 +15,9 @@ enum class NmeaUdpFormat : std::uint8_t {
   kPlain,         ///< the sentences as text, several per datagram (OpenCPN, most chart plotters)
   kIec61162_450,  ///< "UdPbC\0" + per sentence a TAG block "\s:<source>,n:<count>*hh\" (IEC 61162-450)
 };
+/// An IEC 61162-450 source id: 2 letters or digits then 4 digits ("IN0001").
+bool valid_61162_source_id(const std::string& id);
+
 /// "plain", "61162-450".
 const char* to_string(NmeaUdpFormat f) noexcept;
 
