@@ -129,7 +129,10 @@ TEST(DdsPubSub, BestEffortReaderReceivesFromReliableWriter) {
   o.topics = {DdsTopic::kNavState};
   o.reliability = DdsReliability::kBestEffort;
   DdsSubscriber sub(cfg, o, c.callback());
+  // Discovery is matched on each side separately: a best-effort reader drops what a writer sends before the
+  // reader itself has matched that writer (nothing is resent), so wait for both sides.
   ASSERT_TRUE(sink.wait_for_readers(DdsTopic::kNavState, 1, kMatchTimeoutS));
+  ASSERT_TRUE(sub.wait_for_writers(DdsTopic::kNavState, 1, kMatchTimeoutS));
   constexpr int kN = 20;
   for (int i = 0; i < kN; ++i) {
     sink.publish(dds_test::make_solution(1'000'000'000 + TimeNs{i} * 10'000'000));
