@@ -144,7 +144,9 @@ R opt_speed(std::string_view f, double unit_mps, bool allow_negative, const Nmea
   if (r != R::kNone) return r;
   if (*out) {
     const double v = **out * unit_mps;
-    if ((!allow_negative && v < 0.0) || std::fabs(v) > o.max_speed_mps) return R::kOutOfRange;
+    // The limit is inclusive; the relative slack absorbs the unit conversion's rounding (100.000 kn is
+    // 100 * 1852 / 3600 m/s computed two ways).
+    if ((!allow_negative && v < 0.0) || std::fabs(v) > o.max_speed_mps * (1.0 + 1e-12)) return R::kOutOfRange;
     *out = v;
   }
   return R::kNone;

@@ -604,6 +604,10 @@ TEST(NmeaParse, RangesTable) {
       {"rot_above_60dps", framed("HEROT,3601.0,A"), NmeaReject::kOutOfRange, 1},
       {"rot_status_X", framed("HEROT,1.0,X"), NmeaReject::kBadIndicator, 2},
       {"vbw_speed_150kn", framed(with_field(kVbw, 1, "150")), NmeaReject::kOutOfRange, 1},
+      // The limit itself (100 kn) is accepted: knots -> m/s rounding must not put it outside.
+      {"vbw_speed_100kn_ok", framed(with_field(kVbw, 1, "100.000")), NmeaReject::kNone, 0},
+      {"vbw_speed_100_001kn", framed(with_field(kVbw, 1, "100.001")), NmeaReject::kOutOfRange, 1},
+      {"vtg_speed_100kn_ok", framed(with_field(kVtg, 5, "100.000")), NmeaReject::kNone, 0},
       {"vbw_status_X", framed(with_field(kVbw, 6, "X")), NmeaReject::kBadIndicator, 6},
       {"vhw_unit", framed(with_field(kVhw, 6, "K")), NmeaReject::kBadIndicator, 6},
       {"pashr_roll_181", framed(with_field(kPashr, 4, "181.0")), NmeaReject::kOutOfRange, 4},

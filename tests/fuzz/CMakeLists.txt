@@ -1,0 +1,24 @@
+# libFuzzer targets for the NMEA and CSV parsers (SHIPNAV_FUZZ=ON). They compile only the parser sources they
+# exercise, with coverage instrumentation and ASan + UBSan, so a fuzz build takes seconds, not the whole engine.
+# scripts/fuzz.sh builds and runs them for a bounded time; .ci/run calls it.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SHIPNAV_FUZZ=ON needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+set(fuzz_parser_srcs
+  ${PROJECT_SOURCE_DIR}/io/nmea_parse.cpp ${PROJECT_SOURCE_DIR}/io/nmea_stream.cpp
+  ${PROJECT_SOURCE_DIR}/io/imu_csv_reader.cpp ${PROJECT_SOURCE_DIR}/io/utc_time.cpp
+  ${PROJECT_SOURCE_DIR}/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/nav/rotation.cpp)
+set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+add_library(shipnav_fuzz_parsers STATIC ${fuzz_parser_srcs})
+target_include_directories(shipnav_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shipnav_fuzz_parsers PUBLIC Eigen3::Eigen)
+target_compile_options(shipnav_fuzz_parsers PUBLIC ${fuzz_flags} PRIVATE -fsanitize=fuzzer-no-link)
+
+foreach(target nmea csv)
+  add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}_fuzz.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE shipnav_fuzz_parsers)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
