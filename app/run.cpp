@@ -13,6 +13,7 @@
 #include <thread>
 #include <variant>
 
+#include "app/dds_publisher.hpp"
 #include "io/nav_csv_writer.hpp"
 #include "io/nmea_output.hpp"
 #include "io/recorded_sources.hpp"
@@ -131,6 +132,11 @@ RunSummary run_navigation(const RunOptions& options) {
   Decimator csv_slots(out_cfg.nav_csv_interval_s);
   filters::TruthComparator comparator;
 
+  // Optional DDS output (dds.enabled); publishing never blocks the loop.
+  DdsPublisher dds(cfg.dds);
+  Eigen::Vector3d last_gyro_b_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_accel_b_mps2 = Eigen::Vector3d::Zero();
+
   // ---- the filter ----
   filters::NavigatorOptions nav_opt = navigator_options(cfg);
   nav_opt.bias_seed = options.bias_seed;
@@ -147,6 +153,7 @@ RunSummary run_navigation(const RunOptions& options) {
     if (csv && csv_slots.due(s.t_ns)) csv->write(s, err);
     if (nmea_out) nmea_out->push(s, aux);
     tracks.push(s);
+    dds.publish(s, last_gyro_b_radps, last_accel_b_mps2);
     if (options.on_solution) options.on_solution(s);
   };
   filters::Navigator navigator(cfg.filter.ekf, nav_opt, on_solution);
@@ -157,8 +164,10 @@ RunSummary run_navigation(const RunOptions& options) {
           using T = std::decay_t<decltype(x)>;
           if constexpr (std::is_same_v<T, ImuSample>) {
             ++sum.imu_samples;
-            aux.omega_ib_b_radps =
-                x.kind == ImuKind::kRate ? x.gyro : Eigen::Vector3d(x.gyro / (1e-9 * static_cast<double>(x.dt_ns)));
+            const double inv_dt = x.kind == ImuKind::kRate ? 1.0 : 1.0 / (1e-9 * static_cast<double>(x.dt_ns));
+            last_gyro_b_radps = x.gyro * inv_dt;
+            last_accel_b_mps2 = x.accel * inv_dt;
+            aux.omega_ib_b_radps = last_gyro_b_radps;
             navigator.push(x);
           } else if constexpr (std::is_same_v<T, GnssFix>) {
             ++sum.gnss_fixes;
@@ -304,6 +313,7 @@ RunSummary run_navigation(const RunOptions& options) {
       sum.problems.push_back(std::string("tracks: ") + e.what());
     }
   }
+  sum.dds = dds.finish(2.0);
   sum.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   return sum;
 }
@@ -351,6 +361,7 @@ void print_run_summary(std::ostream& out, const RunSummary& s) {
     row("roll/pitch/hdg", t.rpy_rad, kR2D, 4);
     fmt::print(out, "  horizontal position: RMS {:.3f} m, max {:.3f} m\n", t.horizontal_rms_m, t.horizontal_max_m);
   }
+  if (!s.dds.empty()) fmt::print(out, "{}\n", s.dds);
   for (const auto& o : s.outputs) fmt::print(out, "wrote {}\n", o);
   for (const auto& p : s.problems) fmt::print(out, "PROBLEM {}\n", p);
 }

@@ -60,6 +60,7 @@ struct RunSummary {
   std::vector<InputStats> inputs;
   std::vector<std::string> outputs;   ///< files written
   std::vector<std::string> problems;  ///< output errors (disk full, ...) reported, the run went on
+  std::string dds;                    ///< what the DDS sink published and dropped (dds.enabled), else ""
   double wall_s = 0.0;
   bool interrupted = false;
   double data_span_s() const { return 1e-9 * static_cast<double>(last_sample_ns - first_sample_ns); }

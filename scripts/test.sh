@@ -22,7 +22,8 @@ run_ctest --test-dir build --output-on-failure -j "$JOBS" --timeout 900
 clean_shm
 
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
-  # Benchmarks are not run under the sanitizers; RelWithDebInfo keeps the suite fast with useful traces.
+  # Benchmarks are not run under the sanitizers; RelWithDebInfo is -O1 -g1 here (cmake/ShipnavOptions.cmake):
+  # line tables for the reports at a third of the compile time of -O2 -g.
   # Warnings are enforced (-Werror) by the Release build above; GCC's flow-analysis warnings are unreliable
   # under ASan instrumentation (false -Wmaybe-uninitialized in std::variant copies), so they do not fail here.
   BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo SANITIZE=ON \
@@ -32,10 +33,12 @@ if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   # new-delete-type-mismatch in RTPSReader::~RTPSReader (found by tests/dds under ASan) and process-lifetime
   # singletons reported as leaks. The first check is off for the run, the leaks of the two libraries are
   # suppressed (tests/sanitizers/lsan.supp); everything else stays fatal.
+  # The Monte-Carlo accuracy executables (label monte_carlo: ten seeds of 30-minute voyages) ran in the Release
+  # suite above; they add no code path of their own, so the sanitizer run leaves them out.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0 \
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_ctest --test-dir build-asan --output-on-failure -j "$JOBS" --timeout 1800
+    run_ctest --test-dir build-asan --output-on-failure -j "$JOBS" --timeout 1800 -LE monte_carlo
   clean_shm
 fi
 echo "test.sh: all tests passed"

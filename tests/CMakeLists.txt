@@ -1,4 +1,8 @@
 include(GoogleTest)
+# Monte-Carlo accuracy executables (ten seeds of 30-minute voyages, re-run EKFs): labelled `monte_carlo` as well as
+# their folder. The sanitizer run of scripts/test.sh leaves them out (`-LE monte_carlo`): they add no code path
+# the single-seed tests do not run, and under ASan they would take most of the CI budget.
+set(shipnav_monte_carlo_tests test_init_initializer_accuracy_test test_init_xy_refine_test)
 # Every tests/<folder>/*_test.cpp becomes one executable `test_<folder>_<name>` linked against the whole engine.
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${test_srcs})
@@ -10,5 +14,9 @@ foreach(src ${test_srcs})
   target_link_libraries(${exe} PRIVATE shipnav_app GTest::gtest_main GTest::gmock shipnav_warnings)
   target_compile_definitions(${exe} PRIVATE SHIPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             SHIPNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${folder})
+  set(labels ${folder})
+  if(exe IN_LIST shipnav_monte_carlo_tests)
+    list(APPEND labels monte_carlo)
+  endif()
+  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endforeach()

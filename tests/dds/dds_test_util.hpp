@@ -21,7 +21,8 @@
 namespace shipnav::dds_test {
 
 // Domain ids of the DDS tests (each test its own, ctest runs them in parallel):
-//   pubsub_test 101-109, twoproc_test 110-119, security_test 120-129, dds_bench 140-149.
+//   pubsub_test 101-109, twoproc_test 110-119, security_test 120-129, run_publish_test 130-131,
+//   dds_bench 140-149.
 
 inline io::DdsConfig make_config(int domain, io::DdsTransport transport = io::DdsTransport::kShm) {
   io::DdsConfig c;

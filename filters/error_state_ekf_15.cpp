@@ -1,0 +1,12 @@
+// Explicit instantiation of the 15-state error-state EKF (no scale-factor states);
+// the definitions are in error_state_ekf_impl.hpp.
+#include "filters/error_state_ekf_impl.hpp"
+
+namespace shipnav::filters {
+
+template class ErrorStateEkf<kNumBaseStates>;
+template UpdateResult ErrorStateEkf<kNumBaseStates>::update<1>(const MeasurementModel<1>&, double, AidStatus&, TimeNs);
+template UpdateResult ErrorStateEkf<kNumBaseStates>::update<2>(const MeasurementModel<2>&, double, AidStatus&, TimeNs);
+template UpdateResult ErrorStateEkf<kNumBaseStates>::update<3>(const MeasurementModel<3>&, double, AidStatus&, TimeNs);
+
+}  // namespace shipnav::filters
