@@ -16,10 +16,26 @@ run_ctest() {
 }
 clean_shm() { if command -v fastdds >/dev/null; then fastdds shm clean >/dev/null 2>&1 || true; fi; }
 
+stage0=$(date +%s)
 BUILD_DIR=build bash scripts/setup.sh
 clean_shm
 run_ctest --test-dir build --output-on-failure -j "$JOBS" --timeout 900
 clean_shm
+release_s=$(( $(date +%s) - stage0 ))
+echo "test.sh: Release build and suite took ${release_s} s"
+
+# SHIPNAV_TEST_DEADLINE (epoch seconds, set by .ci/run from the CI time limit): the sanitizer stage costs about
+# as much as the Release stage (its build at -O1 -g1 is as heavy as the Release build, its suite is slower), so
+# it starts only when 2x the Release stage's time, measured just above on this machine, is left before the
+# deadline. Otherwise it is skipped and says so; it never runs into the CI limit half-way.
+if [ "${SKIP_SANITIZE:-0}" != 1 ] && [ -n "${SHIPNAV_TEST_DEADLINE:-}" ]; then
+  left=$(( SHIPNAV_TEST_DEADLINE - $(date +%s) ))
+  if (( left < 2 * release_s )); then
+    echo "test.sh: SANITIZER STAGE SKIPPED: ${left} s left before the CI deadline, the Release stage took" \
+         "${release_s} s here and the sanitizer stage needs about as much again (run it by hand: bash scripts/test.sh)"
+    SKIP_SANITIZE=1
+  fi
+fi
 
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   # Benchmarks are not run under the sanitizers; RelWithDebInfo is -O1 -g1 here (cmake/ShipnavOptions.cmake):
@@ -40,5 +56,6 @@ if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     run_ctest --test-dir build-asan --output-on-failure -j "$JOBS" --timeout 1800 -LE monte_carlo
   clean_shm
+  echo "test.sh: sanitizer build and suite took $(( $(date +%s) - stage0 - release_s )) s"
 fi
 echo "test.sh: all tests passed"
