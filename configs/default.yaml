@@ -170,6 +170,8 @@ filter:
     spoof_hold_s: 60                        # [s] after a spoofing classification, GNSS is not fused this long; range [0, 86400]
     reset_sigma_inflation: 3                # reset position sigma = inflation x fix sigma; range [1, 1000]
     reset_velocity_sigma_mps: 0.5           # [m/s] velocity sigma after a reset without GNSS velocity; range (0, 100]
+    spoof_min_aided_s: 60                   # [s] no spoofing classification before GNSS has been fused this long since initialization (an early inconsistency is the alignment's: reset); range [0, 86400]
+    early_reset_tilt_sigma_deg: 5           # [deg] a reset in that early phase raises the roll / pitch sigma to at least this; range (0, 45]
   # gyrocompass heading aiding
   heading:
     enabled: true                           # fuse the gyrocompass heading (sigma and latency from the gyrocompass section)

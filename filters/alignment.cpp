@@ -55,15 +55,26 @@ void MovingAligner::push(const ImuSample& s) {
     w /= to_seconds(s.dt_ns);
   }
   if (f.norm() > ekf_.sanity.max_accel_mps2 || s.gyro.norm() > ekf_.sanity.max_gyro_radps * 10.0) return;
-  if (!have_imu_) first_imu_ns_ = s.t_ns;
+  if (!have_imu_) {
+    first_imu_ns_ = s.t_ns;
+  } else {
+    // C_rb(t) = C_rb(t-dt) exp(omega dt): the rate over the interval ending at this sample (trapezoid not
+    // needed: 1/2 omega^2 dt^2 terms are far below the wave error being removed).
+    const double dt = to_seconds(s.t_ns - last_imu_ns_);
+    q_rb_ = (q_rb_ * rot::rotvec_to_quat((w - cfg_.gyro_bias_b) * dt)).normalized();
+  }
   have_imu_ = true;
   last_gyro_radps_ = w;
   last_imu_ns_ = s.t_ns;
-  forces_.push_back({s.t_ns, f});
-  force_sum_ += f;
+  const Eigen::Vector3d f_r = q_rb_ * f;
+  forces_.push_back({s.t_ns, f_r});
+  force_sum_r_ += f_r;
   while (!forces_.empty() && to_seconds(s.t_ns - forces_.front().t_ns) > cfg_.averaging_window_s) {
-    force_sum_ -= forces_.front().f_b;
+    force_sum_r_ -= forces_.front().f_r;
     forces_.pop_front();
+  }
+  while (!velocities_.empty() && to_seconds(s.t_ns - velocities_.front().t_ns) > cfg_.averaging_window_s) {
+    velocities_.pop_front();
   }
 }
 
@@ -77,6 +88,10 @@ void MovingAligner::push(const GnssFix& fix) {
   prev_fix_ = fix_;
   fix_ = fix;
   gyro_at_fix_radps_ = last_gyro_radps_;
+  if (fix.has_velocity && fix.v_n_mps.allFinite()) {
+    velocities_.push_back(
+        {fix.t_ns, fix.v_n_mps, (last_gyro_radps_ - cfg_.gyro_bias_b).cross(ekf_.gnss.lever_arm_b_m), q_rb_});
+  }
 }
 
 void MovingAligner::push(const HeadingSample& h) {
@@ -112,11 +127,33 @@ std::optional<AlignmentResult> MovingAligner::result() const {
     e.roll_rad = cfg_.roll_rad;
     e.pitch_rad = cfg_.pitch_rad;
   } else if (cfg_.roll_pitch == RollPitchSource::kAveragedSpecificForce) {
-    // f_b = C_bn (a_n - g_n) ~ -C_bn g_n: roll = atan2(-f_y, -f_z), pitch = atan2(f_x, sqrt(f_y^2 + f_z^2))
-    // (Groves (5.101)), after removing the accelerometer bias estimate.
-    const Eigen::Vector3d f = force_sum_ / static_cast<double>(forces_.size()) - cfg_.accel_bias_b;
-    e.roll_rad = std::atan2(-f.y(), -f.z());
-    e.pitch_rad = std::atan2(f.x(), std::hypot(f.y(), f.z()));
+    // f_b = C_bn (a_n - g_n): the window mean in the reference frame, rotated to the latest body frame, minus
+    // the accelerometer bias estimate; roll = atan2(-f_y, -f_z), pitch = atan2(f_x, sqrt(f_y^2 + f_z^2))
+    // (Groves (5.101)) of -C_bn g_n. The bias is constant in the body, so it is removed after the rotation back.
+    const Eigen::Vector3d f_mean_b =
+        q_rb_.conjugate() * (force_sum_r_ / static_cast<double>(forces_.size())) - cfg_.accel_bias_b;
+    e.roll_rad = std::atan2(-f_mean_b.y(), -f_mean_b.z());
+    e.pitch_rad = std::atan2(f_mean_b.x(), std::hypot(f_mean_b.y(), f_mean_b.z()));
+    // The ship's mean acceleration over the window (turns: ~0.1 m/s^2 is 0.6 deg of tilt), from the first and
+    // last GNSS velocity in it with the antenna's rotation velocity C_nb (omega x l) removed (Groves (14.110);
+    // C_nb at each fix from this first attitude, the gyrocompass heading and the gyro rotation since), in the
+    // body with the same attitude; one re-leveling with it removed is enough (its attitude error is second order).
+    if (velocities_.size() >= 2) {
+      const double span = to_seconds(velocities_.back().t_ns - velocities_.front().t_ns);
+      if (span >= 0.5 * cfg_.averaging_window_s) {
+        rot::Euler e1 = e;
+        e1.yaw_rad = (ekf_.heading.enabled && heading_) ? heading_->heading_rad : 0.0;
+        const Eigen::Quaterniond q_nb = rot::euler_to_quat(e1);
+        const auto imu_velocity = [&](const VelocitySample& v) {
+          const Eigen::Quaterniond q_nb_fix = q_nb * (q_rb_.conjugate() * v.q_rb);
+          return Eigen::Vector3d(v.v_ant_n - q_nb_fix * v.lever_v_b);
+        };
+        const Eigen::Vector3d a_n = (imu_velocity(velocities_.back()) - imu_velocity(velocities_.front())) / span;
+        const Eigen::Vector3d g_b = f_mean_b - q_nb.conjugate() * a_n;  // = -C_bn g_n
+        e.roll_rad = std::atan2(-g_b.y(), -g_b.z());
+        e.pitch_rad = std::atan2(g_b.x(), std::hypot(g_b.y(), g_b.z()));
+      }
+    }
     r.sigmas.att_ned_rad.x() = std::max(r.sigmas.att_ned_rad.x(), cfg_.leveling_sigma_rad);
     r.sigmas.att_ned_rad.y() = std::max(r.sigmas.att_ned_rad.y(), cfg_.leveling_sigma_rad);
   }

@@ -1,8 +1,12 @@
 #pragma once
 /// @file
 /// @brief Initial alignment for a moving ship, without truth: roll and pitch from the averaged specific
-/// force (accelerometer leveling, Groves 2nd ed. section 5.6.2 / Titterton & Weston section 10.2.1; on a
-/// ship the average over several wave periods removes most of the wave accelerations), or level, or given;
+/// force (accelerometer leveling, Groves 2nd ed. section 5.6.2 / Titterton & Weston section 10.2.1), or
+/// level, or given. On a rolling ship the body-frame mean of f_b is wrong by the mean roll / pitch over the
+/// window (degrees for a 10 s window and 10-15 s wave periods), so every f_b is first rotated by the gyro into
+/// one reference frame (the in-motion "inertial-frame" coarse alignment, Groves section 14.3.1 in spirit;
+/// Earth rate over the window neglected), averaged there, and rotated to the latest body frame; the ship's
+/// mean acceleration over the window, from GNSS velocities, is removed from the mean as well. Then;
 /// heading from the gyrocompass; position and velocity from GNSS (lever arm removed). The result is a
 /// NavState valid at the time of the last IMU sample pushed, plus the initial sigmas to use.
 #include <Eigen/Core>
@@ -32,9 +36,10 @@ struct AlignmentConfig {
   double velocity_from_fixes_max_dt_s = 2.0;  ///< difference two fixes when the fix has no velocity [s]
   Eigen::Vector3d gyro_bias_b = Eigen::Vector3d::Zero();   ///< initial gyro bias estimate [rad/s]
   Eigen::Vector3d accel_bias_b = Eigen::Vector3d::Zero();  ///< initial accel bias (subtracted before leveling)
-  /// 1-sigma of roll / pitch from leveling on a moving ship [rad]: the wave accelerations that a 10 s mean
-  /// does not remove plus the manoeuvre acceleration / g. With the simulator's default sea (3 deg roll,
-  /// 5-15 s periods) the 10 s leveling errors were 0.35-2.4 deg (RMS 1.3 deg) over 10 voyages.
+  /// 1-sigma of roll / pitch from leveling on a moving ship [rad]. With the gyro rotation and the GNSS
+  /// acceleration removed, what remains is the unknown gyro bias times half the window and the accelerometer
+  /// bias / g: on 10 simulated 120 s voyages with the paper's biases (gyro ~0.1 deg/s, accel 0.039 m/s^2) the
+  /// 10 s leveling errors were 0.84-1.01 deg (the plain body-frame mean: 3.3 deg, the ship accelerating).
   double leveling_sigma_rad = 1.5 * kDeg;
   double unknown_velocity_sigma_mps = 2.0;  ///< when no GNSS velocity could be formed [m/s]
   double differenced_velocity_sigma_mps = 0.5;  ///< velocity from two fixes (lever-arm motion averaged) [m/s]
@@ -66,10 +71,20 @@ class MovingAligner {
   AlignmentConfig cfg_;
   struct ForceSample {
     TimeNs t_ns;
-    Eigen::Vector3d f_b;
+    Eigen::Vector3d f_r;  ///< specific force rotated into the reference frame r (the body at the first sample)
   };
   std::deque<ForceSample> forces_;
-  Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force_sum_r_ = Eigen::Vector3d::Zero();
+  /// C_rb of the last sample: the body's rotation since the first sample, from the integrated gyro (minus
+  /// the bias estimate). Only its change over the averaging window matters (gyro bias x window: ~0.1 deg).
+  Eigen::Quaterniond q_rb_ = Eigen::Quaterniond::Identity();
+  struct VelocitySample {
+    TimeNs t_ns;
+    Eigen::Vector3d v_ant_n;      ///< GNSS (antenna) velocity, NED
+    Eigen::Vector3d lever_v_b;    ///< omega x lever at the fix: the antenna's rotation velocity, body
+    Eigen::Quaterniond q_rb;      ///< C_rb at the fix
+  };
+  std::deque<VelocitySample> velocities_;  ///< GNSS velocities inside the averaging window
   TimeNs first_imu_ns_ = 0;
   TimeNs last_imu_ns_ = 0;
   bool have_imu_ = false;

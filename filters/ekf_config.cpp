@@ -142,6 +142,8 @@ std::string EkfConfig::validate() const {
   SHIPNAV_CHECK(need_pos("gnss.reset_sigma_inflation", gnss.reset_sigma_inflation));
   SHIPNAV_CHECK(need_nonneg("gnss.spoof_hold_s", gnss.spoof_hold_s));
   SHIPNAV_CHECK(need_pos("gnss.reset_velocity_sigma_mps", gnss.reset_velocity_sigma_mps));
+  SHIPNAV_CHECK(need_nonneg("gnss.spoof_min_aided_s", gnss.spoof_min_aided_s));
+  SHIPNAV_CHECK(need_pos("gnss.early_reset_tilt_sigma_rad", gnss.early_reset_tilt_sigma_rad));
 
   SHIPNAV_CHECK(need_pos("heading.sigma_rad", heading.sigma_rad));
   SHIPNAV_CHECK(need_nonneg("heading.latency_s", heading.latency_s));

@@ -126,6 +126,14 @@ struct GnssAidConfig {
   double spoof_hold_s = 60.0;
   double reset_sigma_inflation = 3.0;  ///< reset position sigma = inflation * fix sigma [-]
   double reset_velocity_sigma_mps = 0.5;  ///< velocity sigma after a reset without GNSS velocity [m/s]
+  /// The spoofing classification trusts the filter's own drift; right after alignment (tilt from levelling on
+  /// a moving ship, biases unknown) it cannot be trusted, and a fast-growing innovation is the INS's fault,
+  /// not the receiver's. Until GNSS has been fused for this long since initialization, an inconsistency streak
+  /// is therefore always handled by the policy (a reset), never latched as spoofing [s].
+  double spoof_min_aided_s = 60.0;
+  /// A reset in that early phase also suspects the alignment: the roll / pitch error sigma is raised to at
+  /// least this (cross-covariances cleared) so GNSS velocity can correct the tilt [rad].
+  double early_reset_tilt_sigma_rad = 5.0 * 3.14159265358979323846 / 180.0;
 };
 
 /// Gyrocompass (HDT / THS) or other true-heading aiding.

@@ -183,6 +183,8 @@ class ErrorStateEkf final : public NavFilter {
   UpdateResult fuse_gnss_velocity(const GnssFix& fix);
   void gnss_rejection_streak(const GnssFix& fix, const Eigen::Vector3d& innovation);
   void reset_to_gnss(const GnssFix& fix);
+  /// GNSS has been fused for at least gnss.spoof_min_aided_s since initialization.
+  bool gnss_established(TimeNs t_ns) const;
   Eigen::Vector3d gnss_sigma(const GnssFix& fix) const;
   bool gnss_fix_sane(const GnssFix& fix) const;
   void mark_event(TimeNs& when) { when = x_.kin.t_ns; }
@@ -226,6 +228,7 @@ class ErrorStateEkf final : public NavFilter {
   TimeNs ev_cov_repair_ = kNever, ev_gnss_reset_ = kNever, ev_meas_invalid_ = kNever;
   bool gnss_inconsistent_ = false;
   bool gnss_spoof_suspected_ = false;
+  TimeNs gnss_aided_since_ns_ = kNever;  ///< first fused GNSS position since initialization
   bool heading_stale_ = false;
   double last_heading_value_ = 0.0;
   TimeNs heading_same_since_ns_ = kNever;

@@ -81,6 +81,7 @@ void ErrorStateEkf<N>::reset_runtime_state() {
   next_hull_ns_ = init_time_ns_ + ns(cfg_.hull.interval_s);
   gnss_inconsistent_ = false;
   gnss_spoof_suspected_ = false;
+  gnss_aided_since_ns_ = kNever;
   heading_stale_ = false;
   heading_same_since_ns_ = kNever;
   streak_size_ = 0;
@@ -722,6 +723,7 @@ UpdateResult ErrorStateEkf<N>::fuse_gnss_position(const GnssFix& fix) {
     r = update<2>(select_rows<2>(m3, std::array<int, 2>{0, 1}), gate_pos2_, st, fix.t_ns);
   }
   if (r == UpdateResult::kFused) {
+    if (gnss_aided_since_ns_ == kNever) gnss_aided_since_ns_ = fix.t_ns;
     streak_size_ = 0;
     streak_start_ns_ = kNever;
     streak_spoof_counted_ = false;
@@ -774,7 +776,7 @@ void ErrorStateEkf<N>::gnss_rejection_streak(const GnssFix& fix, const Vector3d&
   const double rate = span > 0.0 ? (streak_[newest].innovation_ne - streak_[ref].innovation_ne).norm() / span : 0.0;
   const double sigma_v = std::sqrt(std::max(0.0, P_(kVel.idx, kVel.idx) + P_(kVel.idx + 1, kVel.idx + 1)));
   const double allowed = std::max(g.reset_max_innovation_rate_floor_mps, g.reset_innovation_rate_sigma_factor * sigma_v);
-  if (rate > allowed) {
+  if (rate > allowed && gnss_established(fix.t_ns)) {
     gnss_spoof_suspected_ = true;
     if (!streak_spoof_counted_) {
       ++health_.counters.spoof_detections;
@@ -787,8 +789,25 @@ void ErrorStateEkf<N>::gnss_rejection_streak(const GnssFix& fix, const Vector3d&
 }
 
 template <int N>
+bool ErrorStateEkf<N>::gnss_established(TimeNs t_ns) const {
+  return gnss_aided_since_ns_ != kNever && to_seconds(t_ns - gnss_aided_since_ns_) >= cfg_.gnss.spoof_min_aided_s;
+}
+
+template <int N>
 void ErrorStateEkf<N>::reset_to_gnss(const GnssFix& fix) {
   const GnssAidConfig& g = cfg_.gnss;
+  if (!gnss_established(fix.t_ns)) {
+    // Early inconsistency: the alignment's tilt is the likely culprit (levelling on a moving ship). Raise the
+    // roll / pitch error variance (psi_N, psi_E) and decorrelate it, so the GNSS velocity that follows the
+    // reset can pull the tilt in instead of being gated out again.
+    const double var = g.early_reset_tilt_sigma_rad * g.early_reset_tilt_sigma_rad;
+    for (int i = 0; i < 2; ++i) {
+      const double v = std::max(P_(kAtt.idx + i, kAtt.idx + i), var);
+      P_.row(kAtt.idx + i).setZero();
+      P_.col(kAtt.idx + i).setZero();
+      P_(kAtt.idx + i, kAtt.idx + i) = v;
+    }
+  }
   const Matrix3d C = x_.kin.q_nb.toRotationMatrix();
   const Geodetic antenna{fix.lat_rad, fix.lon_rad, fix.h_m};
   const Geodetic pos = position_inject(antenna, -(C * g.lever_arm_b_m));

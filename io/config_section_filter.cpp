@@ -165,6 +165,13 @@ void filter_keys(Keys& k) {
            SHIPNAV_CFG(filter.ekf.gnss.reset_sigma_inflation));
   g.number("reset_velocity_sigma_mps", kMps, open_closed(0.0, 100.0), 0.5,
            "velocity sigma after a reset without GNSS velocity", SHIPNAV_CFG(filter.ekf.gnss.reset_velocity_sigma_mps));
+  g.number("spoof_min_aided_s", kSec, closed(0.0, 86400.0), 60.0,
+           "no spoofing classification before GNSS has been fused this long since initialization (an early "
+           "inconsistency is the alignment's: reset)",
+           SHIPNAV_CFG(filter.ekf.gnss.spoof_min_aided_s));
+  g.number("early_reset_tilt_sigma_deg", kDeg, open_closed(0.0, 45.0), 5.0,
+           "a reset in that early phase raises the roll / pitch sigma to at least this",
+           SHIPNAV_CFG(filter.ekf.gnss.early_reset_tilt_sigma_rad));
 
   Keys h = k.sub("heading");
   h.boolean("enabled", true, "fuse the gyrocompass heading (sigma and latency from the gyrocompass section)",

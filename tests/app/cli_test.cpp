@@ -131,11 +131,9 @@ TEST(Cli, SimulateIntoUnwritablePathIsRuntimeFailure) {
 }
 
 TEST(Cli, DemoRunsWithDurationAndSeed) {
-  // NOTE: 5 Hz GNSS. With the default 1 Hz fixes, the default voyage squeezed into 120 s (its manoeuvres
-  // sized to fit) makes the filter reject the first fixes after a moving-ship levelling error of 3-4 deg and
-  // then classify the growing innovation as spoofing: a known start-up weakness, see the session note.
-  const CliResult r =
-      run({"demo", "--duration-s", "120", "--seed", "5", "--set", "imu.rate_hz=50", "--set", "gnss.rate_hz=5"});
+  // The default 1 Hz GNSS on the default voyage squeezed into 120 s: the hard start-up case of
+  // tests/app/startup_test.cpp (it used to classify its own start-up as spoofing and coast away).
+  const CliResult r = run({"demo", "--duration-s", "120", "--seed", "5", "--set", "imu.rate_hz=50"});
   ASSERT_EQ(r.rc, shipnav::app::kExitOk) << r.err;
   EXPECT_NE(r.out.find("seed 5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("duration       120 s"), std::string::npos) << r.out;

@@ -550,10 +550,11 @@ TEST(Alignment, LevelsFromSpecificForceAndTakesHeadingAndGnss) {
   ASSERT_TRUE(al.ready());
   const AlignmentResult r = *al.result();
   const rot::Euler e = rot::quat_to_euler(r.state.kin.q_nb);
-  // Leveling of the exact specific force: exact up to the (tiny) north gravity component and Earth-rate
-  // Coriolis terms, ~1e-6 rad.
-  EXPECT_NEAR(e.roll_rad, ship.e0.roll_rad, 1e-5);
-  EXPECT_NEAR(e.pitch_rad, ship.e0.pitch_rad, 1e-5);
+  // Leveling of the exact specific force: exact up to the (tiny) north gravity component, the Earth-rate
+  // Coriolis terms (~1e-6 rad) and the Earth rate the gyro integration over the window does not remove (the
+  // reference frame is fixed in inertial space: omega_ie x window / 2 = 7.3e-5 rad for the 2 s window here).
+  EXPECT_NEAR(e.roll_rad, ship.e0.roll_rad, 1e-4);
+  EXPECT_NEAR(e.pitch_rad, ship.e0.pitch_rad, 1e-4);
   EXPECT_NEAR(e.yaw_rad, ship.e0.yaw_rad, 1e-9);
   EXPECT_LT(wgs84::horizontal_distance_m(r.state.kin.pos, ship.pos), 1e-3);  // lever arm removed
   EXPECT_NEAR(r.state.kin.pos.h_m, ship.pos.h_m, 1e-3);
