@@ -16,11 +16,16 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
   struct Extra {
     std::optional<std::uint64_t> seed;
     std::optional<double> duration_s;
+    double speed = 0.0;
   };
   auto extra = std::make_shared<Extra>();
   sub->add_option("--seed", extra->seed, "simulation seed (overrides simulation.seed)");
   sub->add_option("--duration-s", extra->duration_s, "voyage duration [s] (default 1800)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--speed", extra->speed,
+                  "pace the navigation at this many times real time (0: as fast as possible), e.g. to watch it "
+                  "with `shipnav echo` while publishing (--set dds.enabled=true)")
+      ->check(CLI::NonNegativeNumber);
   table.add(sub, [args, extra](std::ostream& out, std::ostream& err) {
     // --seed / --duration-s are overrides like any other, so the default voyage is sized to the duration.
     ConfigArgs resolved = *args;
@@ -28,6 +33,7 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     if (extra->duration_s) resolved.overrides.push_back(fmt::format("simulation.duration_s={}", *extra->duration_s));
     DemoOptions demo_opt;
     demo_opt.config = resolved.resolve();
+    demo_opt.speed = extra->speed;
     return run_demo(demo_opt, out, err);
   });
 }

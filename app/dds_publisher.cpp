@@ -32,6 +32,12 @@ void DdsPublisher::publish(const filters::NavSolution& s, const Eigen::Vector3d&
   impl_->sink.publish_health(s.health, s.t_ns);
 }
 
+void DdsPublisher::publish(const filters::NavSolution& s) {
+  if (!impl_) return;
+  impl_->sink.publish(s);
+  impl_->sink.publish_health(s.health, s.t_ns);
+}
+
 void DdsPublisher::publish_init_report(const std::string& strategy, const init::BiasEstimate& e, TimeNs t_ns) {
   if (impl_) impl_->sink.publish_init_report(strategy, e, t_ns);
 }
@@ -62,6 +68,8 @@ DdsPublisher::DdsPublisher(const io::DdsConfig& cfg) {
 }
 
 void DdsPublisher::publish(const filters::NavSolution&, const Eigen::Vector3d&, const Eigen::Vector3d&) {}
+
+void DdsPublisher::publish(const filters::NavSolution&) {}
 
 void DdsPublisher::publish_init_report(const std::string&, const init::BiasEstimate&, TimeNs) {}
 

@@ -28,6 +28,8 @@ class DdsPublisher {
   /// Publishes the solution with the IMU output at its time, corrected by the solution's bias estimates
   /// (`gyro_b_radps` / `accel_b_mps2` are the raw rate and specific force of the last IMU sample, body FRD).
   void publish(const filters::NavSolution& s, const Eigen::Vector3d& gyro_b_radps, const Eigen::Vector3d& accel_b_mps2);
+  /// The same without the IMU output (NavState.imu_valid false).
+  void publish(const filters::NavSolution& s);
   /// The initialization report (transient-local: a display that starts later still gets it).
   void publish_init_report(const std::string& strategy, const init::BiasEstimate& e, TimeNs t_ns);
   /// Flushes (up to timeout_s) and returns one line with what each topic published and dropped; "" when

@@ -5,7 +5,10 @@
 
 #include <chrono>
 #include <ostream>
+#include <string>
+#include <thread>
 
+#include "app/dds_publisher.hpp"
 #include "app/run.hpp"
 #include "app/voyage_summary.hpp"
 #include "filters/replay.hpp"
@@ -36,18 +39,27 @@ int run_demo(const DemoOptions& opt, std::ostream& out, std::ostream& /*err*/) {
   static_cast<filters::NavigatorOptions&>(ro) = navigator_options(opt.config);
   ro.collect_solutions = false;
   filters::TruthComparator cmp;
+  DdsPublisher dds(opt.config.dds);  // dds.enabled: publish the solutions as they come
   const auto t1 = Clock::now();
+  const TimeNs t_first = voyage.imu.empty() ? 0 : voyage.imu.front().t_ns;
   const filters::ReplayResult r = filters::run_replay(opt.config.filter.ekf, in, ro, [&](const filters::NavSolution& s) {
+    if (opt.speed > 0.0) {
+      std::this_thread::sleep_until(t1 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                             to_seconds(s.t_ns - t_first) / opt.speed)));
+    }
+    dds.publish(s);
     if (!s.valid) return;
     if (const auto truth = filters::truth_at(voyage.truth, s.t_ns)) cmp.add(s, *truth);
   });
   const double nav_wall_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  const std::string dds_line = dds.finish(2.0);
   constexpr double kR2D = rot::kRadToDeg;
   fmt::print(out, "\nNavigation (INS/GNSS/gyrocompass EKF, {} states)\n", opt.config.filter.ekf.estimate_scale_factors ? 21 : 15);
   if (!r.initialized) {
     fmt::print(out, "  the filter could not align on this voyage\n");
     return 1;
   }
+  if (!dds_line.empty()) fmt::print(out, "  {}\n", dds_line);
   const filters::TruthErrorStats st = cmp.stats();
   const filters::NavSolution& f = r.final_solution;
   fmt::print(out, "  navigated in {:.2f} s wall ({:.0f}x real time); aligned at +{:.1f} s; final mode {}\n", nav_wall_s,

@@ -21,7 +21,7 @@
 namespace shipnav::dds_test {
 
 // Domain ids of the DDS tests (each test its own, ctest runs them in parallel):
-//   pubsub_test 101-109, twoproc_test 110-119, security_test 120-129, run_publish_test 130-131,
+//   pubsub_test 101-109, twoproc_test 110-119, security_test 120-129, run_publish_test 130-132,
 //   dds_bench 140-149.
 
 inline io::DdsConfig make_config(int domain, io::DdsTransport transport = io::DdsTransport::kShm) {

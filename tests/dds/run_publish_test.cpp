@@ -1,15 +1,18 @@
 // `shipnav run` with dds.enabled: every solution goes to the DdsSink (NavState, Health, the ROS 2 topics), a
 // display subscribed on this host receives them, the last one is the run's final solution, and the summary
-// says what was published. Domain ids 130-131 (see dds_test_util.hpp).
+// says what was published; `shipnav demo` publishes the moving ship. Domain ids 130-132 (see dds_test_util.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
+#include "app/demo.hpp"
 #include "app/run.hpp"
 #include "dds_test_util.hpp"
 #include "io/config.hpp"
@@ -89,6 +92,27 @@ TEST(DdsRun, UnusableDdsSettingsStopTheRunBeforeItStarts) {
   o.config.dds.security.identity_ca = (dir / "missing_ca.pem").string();
   EXPECT_ANY_THROW(run_navigation(o));
   fs::remove_all(dir);
+}
+
+TEST(DdsRun, DemoPublishesTheShipMovingWhenPaced) {
+  // `shipnav demo --speed 30 --set dds.enabled=true` with a display subscribed: the positions it receives move
+  // as the simulated ship does (60 s voyage at 30x: 2 s).
+  DemoOptions d;
+  d.config = io::load_config_string("", "test",
+                                    {"simulation.duration_s=60", "imu.rate_hz=50", "dds.enabled=true",
+                                     "dds.domain_id=132", "dds.transport=shm"});
+  d.speed = 30.0;
+  Received rx;
+  io::dds::DdsSubscriber display(d.config.dds, {{DdsTopic::kNavState}, {}, {}, 1000, 0.0, true}, rx.callback());
+  std::ostringstream out, err;
+  ASSERT_EQ(run_demo(d, out, err), 0) << out.str() << err.str();
+  EXPECT_NE(out.str().find("DDS published: nav_state"), std::string::npos) << out.str();
+  const auto nav = rx.get(DdsTopic::kNavState);
+  ASSERT_GE(nav.size(), 100u);  // 10 Hz output for ~50 s after alignment, paced: nothing dropped
+  const double dlat = nav.back().data.at("lat_rad").get<double>() - nav.front().data.at("lat_rad").get<double>();
+  const double dlon = nav.back().data.at("lon_rad").get<double>() - nav.front().data.at("lon_rad").get<double>();
+  EXPECT_GT(std::hypot(dlat, dlon) * 6.37e6, 100.0);  // the ship made ~ 300 m in 50 s
+  EXPECT_GT(nav.back().t_ns, nav.front().t_ns);
 }
 
 }  // namespace
