@@ -9,6 +9,7 @@
 #include "app/cli.hpp"
 #include "app/command.hpp"
 #include "app/run.hpp"
+#include "io/init_report_writer.hpp"
 
 namespace shipnav::app {
 
@@ -52,6 +53,7 @@ void register_run_command(CLI::App& app, CommandTable& table) {
     std::string out;
     bool realtime = false;
     double speed = 1.0;
+    std::string bias_seed;
   };
   auto flags = std::make_shared<Flags>();
   sub->add_option("--voyage", flags->voyage, "a `shipnav simulate` directory (sets input.voyage_dir)");
@@ -59,6 +61,9 @@ void register_run_command(CLI::App& app, CommandTable& table) {
   sub->add_flag("--realtime", flags->realtime, "pace the replay at real time (needed for UDP input)");
   sub->add_option("--speed", flags->speed, "with --realtime: replay this many times faster than real time")
       ->check(CLI::Range(0.01, 1000.0));
+  sub->add_option("--bias-seed", flags->bias_seed,
+                  "seed the EKF's biases (and their sigmas) from an init report: `shipnav init --out DIR` writes "
+                  "DIR/init_report.json");
   table.add(sub, [args, flags](std::ostream& out, std::ostream& err) {
     ConfigArgs a = *args;
     if (!flags->voyage.empty()) a.overrides.push_back("input.voyage_dir=" + flags->voyage);
@@ -68,6 +73,7 @@ void register_run_command(CLI::App& app, CommandTable& table) {
     opt.realtime = flags->realtime;
     opt.speed = flags->speed;
     opt.stop = &g_stop;
+    if (!flags->bias_seed.empty()) opt.bias_seed = io::read_bias_seed_file(flags->bias_seed);
     StopSignals signals;
     const RunSummary s = run_navigation(opt);
     print_run_summary(out, s);

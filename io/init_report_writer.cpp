@@ -398,3 +398,57 @@ init::TruthBiases read_truth_file(const std::string& path) {
 }
 
 }  // namespace shipnav::io
+
+namespace shipnav::io {
+
+filters::BiasSeed read_bias_seed_file(const std::string& path) {
+  const std::string where = "--bias-seed " + path + ": ";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(where + "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  Json j;
+  try {
+    j = Json::parse(text.str());
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(where + "not JSON: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != Json("shipnav-init-report")) {
+    throw std::invalid_argument(where + "not a shipnav init report (format \"shipnav-init-report\", written by "
+                                        "`shipnav init --out DIR` as DIR/init_report.json)");
+  }
+  if (!j.contains("format_version") || j["format_version"] != Json(1)) {
+    throw std::invalid_argument(where + "format_version must be 1");
+  }
+  if (!j.contains("seed") || !j["seed"].is_object()) throw std::invalid_argument(where + "has no \"seed\" object");
+  const Json& seed = j["seed"];
+  auto numbers = [&](const char* key, std::size_t n) {
+    if (!seed.contains(key) || !seed[key].is_array() || seed[key].size() != n) {
+      throw std::invalid_argument(where + "seed." + key + " must be " + std::to_string(n) + " numbers");
+    }
+    std::vector<double> v;
+    for (const Json& x : seed[key]) {
+      if (!x.is_number() || !std::isfinite(x.get<double>())) {
+        throw std::invalid_argument(where + "seed." + key + " must be " + std::to_string(n) + " finite numbers");
+      }
+      v.push_back(x.get<double>());
+    }
+    return v;
+  };
+  const std::vector<double> g = numbers("gyro_bias_radps", 3);
+  const std::vector<double> a = numbers("accel_bias_mps2", 3);
+  const std::vector<double> s = numbers("sigma_si", 6);
+  filters::BiasSeed out;
+  out.gyro_bias_radps = Eigen::Vector3d(g[0], g[1], g[2]);
+  out.accel_bias_mps2 = Eigen::Vector3d(a[0], a[1], a[2]);
+  out.covariance.setZero();
+  for (int i = 0; i < 6; ++i) {
+    if (!(s[static_cast<std::size_t>(i)] > 0.0)) {
+      throw std::invalid_argument(where + "seed.sigma_si[" + std::to_string(i) + "] must be > 0");
+    }
+    out.covariance(i, i) = s[static_cast<std::size_t>(i)] * s[static_cast<std::size_t>(i)];
+  }
+  return out;
+}
+
+}  // namespace shipnav::io

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "filters/navigator.hpp"
 #include "init/init_report.hpp"
 
 namespace shipnav::io {
@@ -31,5 +32,10 @@ InitReportFiles write_init_report(const init::InitReport& report, const std::str
 /// {"gyro_bias_dps": [x, y, z], "accel_bias_mps2": [x, y, z]}. Throws std::invalid_argument naming the file and
 /// the problem.
 init::TruthBiases read_truth_file(const std::string& path);
+
+/// Reads the EKF seed (biases and their sigmas) of an init report written by render_init_json
+/// (`shipnav init --out DIR` -> DIR/init_report.json), for `shipnav run --bias-seed`. The covariance is
+/// diagonal (the report carries sigmas). Throws std::invalid_argument naming the file and the problem.
+filters::BiasSeed read_bias_seed_file(const std::string& path);
 
 }  // namespace shipnav::io

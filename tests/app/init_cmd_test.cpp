@@ -1,8 +1,10 @@
 // `shipnav init` end to end through run_cli: tables on stdout, report files, config errors with exit code 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -100,6 +102,49 @@ TEST(InitCommand, TruthFileGivesTheErrorTable) {
   EXPECT_NE(r.out.find(truth), std::string::npos);
   const CliResult bad = run({"init", "--config", cfg, "--truth", (dir / "missing.json").string()});
   EXPECT_EQ(bad.rc, shipnav::app::kExitUsage);
+  fs::remove_all(dir);
+}
+
+/// The columns of the first data row of a CSV file, by header name.
+std::map<std::string, std::string> first_row(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::map<std::string, std::string> out;
+  std::istringstream hs(header), rs(row);
+  for (std::string h, v; std::getline(hs, h, ',') && std::getline(rs, v, ',');) out[h] = v;
+  return out;
+}
+
+TEST(InitCommand, ItsReportSeedsTheBiasesOfARun) {
+  // shipnav init --out D, then shipnav run --bias-seed D/init_report.json on the same voyage's files: the filter
+  // starts from the report's biases and sigmas (first nav.csv row), not from zero.
+  const fs::path dir = temp_dir("seed");
+  const std::string cfg = write_file(dir / "c.yaml", kInitSim);
+  ASSERT_EQ(run({"init", "--config", cfg, "--out", (dir / "init").string()}).rc, shipnav::app::kExitOk);
+  ASSERT_EQ(run({"simulate", "--config", cfg, "--out", (dir / "voyage").string()}).rc, shipnav::app::kExitOk);
+  std::ifstream rep(dir / "init" / "init_report.json");
+  const nlohmann::json seed = nlohmann::json::parse(rep).at("seed");
+  const CliResult r = run({"run", "--config", cfg, "--voyage", (dir / "voyage").string(), "--out",
+                           (dir / "nav").string(), "--bias-seed", (dir / "init" / "init_report.json").string()});
+  ASSERT_EQ(r.rc, shipnav::app::kExitOk) << r.out << r.err;
+  const auto row = first_row(dir / "nav" / "nav.csv");
+  constexpr double kR2D = 57.29577951308232;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    const double g = seed.at("gyro_bias_radps")[static_cast<std::size_t>(i)].get<double>() * kR2D;
+    const double sg = seed.at("sigma_si")[static_cast<std::size_t>(i)].get<double>() * kR2D;
+    // One output period (0.1 s) of filtering after the seed: the bias has moved by far less than its sigma.
+    EXPECT_NEAR(std::stod(row.at(std::string("gyro_bias_") + axes[i] + "_dps")), g, 0.1 * sg) << axes[i];
+    EXPECT_NEAR(std::stod(row.at(std::string("sigma_gyro_bias_") + axes[i] + "_dps")), sg, 0.1 * sg) << axes[i];
+  }
+  EXPECT_GT(std::fabs(seed.at("gyro_bias_radps")[0].get<double>()), 1e-3);  // the paper's -0.0913 deg/s: not zero
+  // Not a report: a usage error naming the file.
+  const CliResult bad = run({"run", "--config", cfg, "--voyage", (dir / "voyage").string(), "--out",
+                             (dir / "nav2").string(), "--bias-seed", cfg});
+  EXPECT_EQ(bad.rc, shipnav::app::kExitUsage);
+  EXPECT_NE(bad.err.find(cfg), std::string::npos) << bad.err;
   fs::remove_all(dir);
 }
 
