@@ -1,5 +1,5 @@
 include(GoogleTest)
-# Monte-Carlo accuracy executables (ten seeds of 30-minute voyages, re-run EKFs): labelled `monte_carlo` as well as
+# Monte-Carlo accuracy executables (ten seeds of 30-minute voyages, re-run EKFs): labelled `monte_carlo` instead of
 # their folder. The sanitizer run of scripts/test.sh leaves them out (`-LE monte_carlo`): they add no code path
 # the single-seed tests do not run, and under ASan they would take most of the CI budget.
 set(shipnav_monte_carlo_tests test_init_initializer_accuracy_test test_init_xy_refine_test)
@@ -14,9 +14,11 @@ foreach(src ${test_srcs})
   target_link_libraries(${exe} PRIVATE shipnav_app GTest::gtest_main GTest::gmock shipnav_warnings)
   target_compile_definitions(${exe} PRIVATE SHIPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             SHIPNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(labels ${folder})
+  # One label per test: gtest_discover_tests passes its PROPERTIES through a script unquoted, so a list
+  # ("init;monte_carlo") would lose all but its first element.
+  set(label ${folder})
   if(exe IN_LIST shipnav_monte_carlo_tests)
-    list(APPEND labels monte_carlo)
+    set(label monte_carlo)
   endif()
-  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
 endforeach()
