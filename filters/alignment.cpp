@@ -10,6 +10,10 @@
 
 namespace shipnav::filters {
 
+namespace {
+constexpr double kMaxLevellingGapS = 0.5;  // an IMU gap longer than this restarts the levelling average [s]
+}  // namespace
+
 const char* to_string(RollPitchSource s) {
   switch (s) {
     case RollPitchSource::kLevel: return "level";
@@ -62,6 +66,13 @@ void MovingAligner::push(const ImuSample& s) {
     // needed: 1/2 omega^2 dt^2 terms are far below the wave error being removed).
     const double dt = to_seconds(s.t_ns - last_imu_ns_);
     q_rb_ = (q_rb_ * rot::rotvec_to_quat((w - cfg_.gyro_bias_b) * dt)).normalized();
+    if (dt > kMaxLevellingGapS) {
+      // The rotation over a gap is unknown: what was averaged before it is in another frame. Start again.
+      forces_.clear();
+      force_sum_r_.setZero();
+      velocities_.clear();
+      first_imu_ns_ = s.t_ns;
+    }
   }
   have_imu_ = true;
   last_gyro_radps_ = w;

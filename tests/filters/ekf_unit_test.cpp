@@ -571,6 +571,35 @@ TEST(Alignment, LevelsFromSpecificForceAndTakesHeadingAndGnss) {
   EXPECT_GE(one.result()->sigmas.vel_ned_mps.x(), ac.unknown_velocity_sigma_mps);
 }
 
+TEST(Alignment, AnImuGapRestartsTheLevellingWindow) {
+  // The gyro cannot say how the ship turned during a gap, so the specific force averaged before it is in an
+  // unknown frame: the 2 s window starts again after a 1 s gap.
+  SyntheticShip ship;
+  EkfConfig c = base_config(ship);
+  AlignmentConfig ac;
+  ac.averaging_window_s = 2.0;
+  MovingAligner al(c, ac);
+  const std::vector<ImuSample> imu = ship.imu_stream(6.0);
+  const TimeNs gap_from = kT0 + from_seconds(1.5), gap_to = kT0 + from_seconds(2.5);
+  for (const ImuSample& s : imu) {
+    if (s.t_ns > gap_from && s.t_ns < gap_to) continue;
+    if (s.t_ns > kT0 + from_seconds(4.0)) break;
+    al.push(s);
+  }
+  al.push(ship.fix(4.0));
+  al.push(ship.heading(4.0));
+  EXPECT_EQ(al.status(), "averaging specific force");  // 4 s of data, but only 1.5 s since the gap
+  for (const ImuSample& s : imu) {
+    if (s.t_ns > kT0 + from_seconds(4.0)) al.push(s);
+  }
+  al.push(ship.fix(6.0));
+  al.push(ship.heading(6.0));
+  ASSERT_TRUE(al.ready()) << al.status();
+  const rot::Euler e = rot::quat_to_euler(al.result()->state.kin.q_nb);
+  EXPECT_NEAR(e.roll_rad, ship.e0.roll_rad, 1e-4);
+  EXPECT_NEAR(e.pitch_rad, ship.e0.pitch_rad, 1e-4);
+}
+
 TEST(Reinitialize, RestartsTheTimeBaseAndKeepsTheCounters) {
   SyntheticShip ship;
   ErrorStateEkf<kNumBaseStates> ekf(base_config(ship));
