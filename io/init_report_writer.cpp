@@ -345,17 +345,25 @@ InitReportFiles write_init_report(const InitReport& report, const std::string& d
   return files;
 }
 
-init::TruthBiases read_truth_file(const std::string& path) {
+namespace {
+
+/// The JSON document in `path`; std::invalid_argument starting with `where` when it cannot be read or parsed.
+Json read_json_file(const std::string& path, const std::string& where) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("--truth " + path + ": cannot open the file");
+  if (!in) throw std::invalid_argument(where + "cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  Json j;
   try {
-    j = Json::parse(text.str());
+    return Json::parse(text.str());
   } catch (const std::exception& e) {
-    throw std::invalid_argument("--truth " + path + ": not JSON: " + e.what());
+    throw std::invalid_argument(where + "not JSON: " + e.what());
   }
+}
+
+}  // namespace
+
+init::TruthBiases read_truth_file(const std::string& path) {
+  const Json j = read_json_file(path, "--truth " + path + ": ");
   auto vec3 = [&path](const Json& v, const char* what) {
     if (!v.is_array() || v.size() != 3) throw std::invalid_argument("--truth " + path + ": " + what + " must be 3 numbers");
     Eigen::Vector3d out;
@@ -403,16 +411,7 @@ namespace shipnav::io {
 
 filters::BiasSeed read_bias_seed_file(const std::string& path) {
   const std::string where = "--bias-seed " + path + ": ";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(where + "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  Json j;
-  try {
-    j = Json::parse(text.str());
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(where + "not JSON: " + e.what());
-  }
+  const Json j = read_json_file(path, where);
   if (!j.is_object() || !j.contains("format") || j["format"] != Json("shipnav-init-report")) {
     throw std::invalid_argument(where + "not a shipnav init report (format \"shipnav-init-report\", written by "
                                         "`shipnav init --out DIR` as DIR/init_report.json)");
