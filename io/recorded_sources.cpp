@@ -47,8 +47,23 @@ std::optional<AnySample> ImuCsvFileSource::next() {
 
 // ---- NMEA ----------------------------------------------------------------------------------------------------
 
+namespace {
+
+/// NOTE: early epoch flush is for live streams. Here the samples are taken after every line, so an epoch
+/// flushed early could no longer be completed: when one epoch lost a sentence (a corrupt RMC / VTG / GST), the
+/// next, intact epoch was emitted as soon as it matched that shorter set, and its own later sentences were
+/// rejected (late_for_epoch) and its fix went out without velocity or sigmas. A file needs no early delivery
+/// (the reorder window holds samples for seconds anyway): emit each epoch when the next one starts.
+NmeaStreamOptions file_options(NmeaStreamOptions o) {
+  o.early_epoch_flush = false;
+  return o;
+}
+
+}  // namespace
+
 NmeaFileSource::NmeaFileSource(const std::string& path, const NmeaStreamOptions& options, double reorder_window_s)
-    : lines_(path), decoder_(path, options), window_ns_(static_cast<TimeNs>(std::llround(reorder_window_s * 1e9))) {}
+    : lines_(path), decoder_(path, file_options(options)),
+      window_ns_(static_cast<TimeNs>(std::llround(reorder_window_s * 1e9))) {}
 
 void NmeaFileSource::take() {
   NmeaSamples s = decoder_.take_samples();

@@ -45,7 +45,9 @@ class ImuCsvFileSource final : public SampleSource {
 /// speed log, rate of turn, attitude). The decoder emits a GNSS epoch only when the next one starts, so kinds
 /// come out of it slightly out of step: samples wait in a reorder buffer until the file has reached
 /// `reorder_window_s` past them (memory: that window's worth of samples, whatever the file's length). A sample
-/// later than the window is delivered where it stands and the merge counts it as out of order.
+/// later than the window is delivered where it stands and the merge counts it as out of order. The decoder runs
+/// with early_epoch_flush off (whatever `options` says): each GNSS epoch is emitted when the next one starts, so
+/// every sentence of an epoch joins its fix even when a neighbouring epoch lost sentences to corruption.
 class NmeaFileSource final : public SampleSource {
  public:
   /// Opens the file (IoError).
