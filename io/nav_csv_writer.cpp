@@ -1,8 +1,12 @@
 #include "io/nav_csv_writer.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <string_view>
+
+#include <unistd.h>
 
 #include "io/atomic_file.hpp"
 #include "io/utc_time.hpp"
@@ -33,6 +37,9 @@ NavCsvWriter::NavCsvWriter(const std::string& path, bool with_truth_errors)
     : path_(path), truth_(with_truth_errors), last_flush_(std::chrono::steady_clock::now()) {
   f_ = std::fopen(path.c_str(), "wb");
   if (!f_) throw IoError("create", path, errno);
+  // Unbuffered: w_ is the buffer. A failed write then leaves nothing in stdio that fclose() would append
+  // after write_out() cut the file back to its last complete row.
+  std::setvbuf(f_, nullptr, _IONBF, 0);
   w_.header({"t_ns", "utc", "lat_deg", "lon_deg", "h_m", "vn_mps", "ve_mps", "vd_mps", "roll_deg", "pitch_deg",
              "heading_deg", "sigma_n_m", "sigma_e_m", "sigma_d_m", "sigma_vn_mps", "sigma_ve_mps", "sigma_vd_mps",
              "sigma_roll_deg", "sigma_pitch_deg", "sigma_heading_deg", "gyro_bias_x_dps", "gyro_bias_y_dps",
@@ -47,7 +54,7 @@ NavCsvWriter::NavCsvWriter(const std::string& path, bool with_truth_errors)
     h.pop_back();
     h += ",err_n_m,err_e_m,err_d_m,err_vn_mps,err_ve_mps,err_vd_mps,err_roll_deg,err_pitch_deg,err_heading_deg\n";
     w_.clear_buffer();
-    if (std::fwrite(h.data(), 1, h.size(), f_) != h.size()) error_ = "write '" + path_ + "': " + std::strerror(errno);
+    write_out(h.data(), h.size());
   }
   flush();
 }
@@ -119,16 +126,33 @@ void NavCsvWriter::flush() {
   last_flush_ = std::chrono::steady_clock::now();
   if (!f_) return;
   if (error_.empty() && w_.size() > 0) {
-    if (std::fwrite(w_.data().data(), 1, w_.size(), f_) != w_.size() || std::fflush(f_) != 0) {
-      error_ = "write '" + path_ + "': " + std::strerror(errno);
-      // What was in the buffer may be partly on disk; count the buffered rows as lost.
-      lost_ += buffered_rows_;
-    }
+    write_out(w_.data().data(), w_.size());
   } else if (error_.empty() && std::fflush(f_) != 0) {
     error_ = "write '" + path_ + "': " + std::strerror(errno);
   }
   w_.clear_buffer();
   buffered_rows_ = 0;
+}
+
+void NavCsvWriter::write_out(const char* data, std::size_t n) {
+  const std::size_t written = std::fwrite(data, 1, n, f_);
+  if (written == n) {
+    committed_bytes_ += n;
+    return;
+  }
+  error_ = "write '" + path_ + "': " + std::strerror(errno);
+  // Part of the buffer may be on disk (a full disk takes what fits). Keep its complete rows and cut the file
+  // back after the last one, so the file stays a valid CSV: every row on disk is whole, none is torn.
+  const std::string_view part(data, written);
+  const std::size_t last_break = part.rfind('\n');
+  const std::size_t keep = last_break == std::string_view::npos ? 0 : last_break + 1;
+  const auto rows_kept = static_cast<std::uint64_t>(std::count(part.begin(), part.begin() + static_cast<std::ptrdiff_t>(keep), '\n'));
+  committed_bytes_ += keep;
+  if (::ftruncate(::fileno(f_), static_cast<off_t>(committed_bytes_)) != 0) {
+    error_ += std::string("; cutting the partial row failed: ") + std::strerror(errno);
+  }
+  // The header is written alone (constructor), so the kept breaks of a later buffer are rows of it.
+  lost_ += buffered_rows_ - std::min(rows_kept, buffered_rows_);
 }
 
 void NavCsvWriter::close() {

@@ -11,7 +11,8 @@
 /// and with a truth trajectory (estimate - truth; position in metres NED at the truth):
 ///   err_n_m, err_e_m, err_d_m, err_vn_mps, err_ve_mps, err_vd_mps, err_roll_deg, err_pitch_deg, err_heading_deg
 /// A write error (disk full, ...) is kept in error() and the writer stops writing; the caller reports it and
-/// keeps navigating; everything written before stays on disk.
+/// keeps navigating; everything written before stays on disk, and the file ends after its last complete row
+/// (a row cut by the failing write is removed; rows_lost() counts every row that is not on disk).
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
@@ -54,6 +55,10 @@ class NavCsvWriter {
   std::uint64_t rows_ = 0;
   std::uint64_t lost_ = 0;
   std::uint64_t buffered_rows_ = 0;
+  std::uint64_t committed_bytes_ = 0;  ///< bytes of the file known to be on disk (whole rows and the header)
+  /// Writes n bytes; on failure sets error_, keeps the complete rows that reached the file and truncates it
+  /// after the last of them.
+  void write_out(const char* data, std::size_t n);
   std::string error_;
   std::chrono::steady_clock::time_point last_flush_;
 };
