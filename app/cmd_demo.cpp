@@ -1,8 +1,11 @@
-// `shipnav demo`: simulate a voyage in memory, navigate it and report (no files needed).
+// `shipnav demo`: simulate a voyage in memory, initialize, navigate a GNSS outage from three ways of starting
+// it and report (no files needed); `--runs N` for a Monte Carlo over seeds.
 #include <fmt/format.h>
 
 #include <cstdint>
 #include <optional>
+
+#include <unistd.h>
 #include <ostream>
 
 #include "app/command.hpp"
@@ -17,10 +20,21 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     std::optional<std::uint64_t> seed;
     std::optional<double> duration_s;
     double speed = 0.0;
+    double outage_s = 3600.0;
+    std::size_t runs = 1;
   };
   auto extra = std::make_shared<Extra>();
   sub->add_option("--seed", extra->seed, "simulation seed (overrides simulation.seed)");
-  sub->add_option("--duration-s", extra->duration_s, "voyage duration [s] (default 1800)")
+  sub->add_option("--duration-s", extra->duration_s,
+                  "length of the GNSS-aided part, the initialization window [s] (simulation.duration_s, default 1800)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--outage-s", extra->outage_s, "GNSS outage after the aided part [s] (0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--runs", extra->runs,
+                  "Monte Carlo: this many voyages (seeds --seed, +1, ...); prints the fraction inside 1 NM after the "
+                  "outage for each way of starting it")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--speed", extra->speed,
                   "pace the navigation at this many times real time (0: as fast as possible), e.g. to watch it "
@@ -34,6 +48,9 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     DemoOptions demo_opt;
     demo_opt.config = resolved.resolve();
     demo_opt.speed = extra->speed;
+    demo_opt.outage_s = extra->outage_s;
+    demo_opt.runs = extra->runs;
+    demo_opt.progress = ::isatty(STDERR_FILENO) == 1;  // a progress bar on a terminal only
     return run_demo(demo_opt, out, err);
   });
 }

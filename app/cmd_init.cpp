@@ -11,37 +11,15 @@
 
 #include "app/cli.hpp"
 #include "app/command.hpp"
+#include "app/init_setup.hpp"
 #include "init/init_report.hpp"
 #include "init/initializer.hpp"
-#include "init/registry.hpp"
 #include "io/init_report_writer.hpp"
 #include "nav/simulator.hpp"
-#include "plugins/plugin_loader.hpp"
-#include "plugins/register_builtin.hpp"
-#if __has_include("plugins/register_xy.hpp")
-#include "plugins/register_xy.hpp"
-#define SHIPNAV_INIT_HAVE_XY 1
-#endif
 
 namespace shipnav::app {
 
 namespace {
-
-/// The X/Y refiner selection from the config's `init.xy` section (io::Config::init_xy, owned by the X/Y
-/// refinement) when this build has it; none otherwise.
-template <class C>
-auto xy_selection(const C& cfg, int) -> decltype(cfg.init_xy.method, init::XyRefinerSelection{}) {
-  init::XyRefinerSelection s;
-  if (cfg.init_xy.method != decltype(cfg.init_xy.method){}) {  // the enum's first value is "none"
-    s.method = to_string(cfg.init_xy.method);
-    s.params = to_params(cfg.init_xy).values();
-  }
-  return s;
-}
-template <class C>
-init::XyRefinerSelection xy_selection(const C&, long) {
-  return {};
-}
 
 struct InitArgs {
   bool compare_all = false;
@@ -62,14 +40,8 @@ void register_init_command(CLI::App& app, CommandTable& table) {
                   "accel_bias_mps2} (default with simulated input: the simulation's own)");
   sub->add_option("--out", a->out_dir, "also write init_report.txt / .md / .json into this directory");
   table.add(sub, [args, a](std::ostream& out, std::ostream&) {
-    io::Config cfg = args->resolve();
-    cfg.init.xy = xy_selection(cfg, 0);
-    init::StrategyRegistry registry;
-    plugins::register_builtin_strategies(registry);
-#ifdef SHIPNAV_INIT_HAVE_XY
-    plugins::register_xy_refiners(registry);
-#endif
-    plugins::load_strategy_plugins(cfg.init.plugin_paths, registry);
+    const io::Config cfg = args->resolve();
+    const init::StrategyRegistry registry = make_strategy_registry(cfg);
 
     // NOTE: until file inputs are wired in (the integrator's `input` section), the data come from the
     // configured simulation; its truth is then the realised mean bias of the simulated IMU.
@@ -83,20 +55,13 @@ void register_init_command(CLI::App& app, CommandTable& table) {
     init::InitRunOptions ro;
     ro.compare_all = a->compare_all;
     ro.navigator.alignment = cfg.filter.alignment;
-    const init::InitResult result = init::run_initialization(cfg.init, cfg.filter.ekf, data, registry, ro);
+    const init::InitResult result = init::run_initialization(init_config_of(cfg), cfg.filter.ekf, data, registry, ro);
 
     std::optional<init::TruthBiases> truth;
     if (!a->truth.empty()) {
       truth = io::read_truth_file(a->truth);
     } else {
-      init::TruthBiases t;
-      t.bias << voyage.injected.gyro_bias_mean_radps, voyage.injected.accel_bias_mean_mps2;
-      init::Vector6d c;
-      c << voyage.injected.imu.gyro_bias_radps, voyage.injected.imu.accel_bias_mps2;
-      t.constant = c;
-      t.source = "simulation (realised mean bias of the simulated IMU, seed " + std::to_string(voyage.injected.seed) +
-                 ")";
-      truth = t;
+      truth = truth_biases_of(voyage);
     }
     const init::InitReport report = init::make_init_report(result, truth);
     out << io::render_init_text(report);

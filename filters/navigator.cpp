@@ -1,6 +1,10 @@
 #include "filters/navigator.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <limits>
+#include <stdexcept>
+
+#include "filters/state_layout.hpp"
 
 namespace shipnav::filters {
 
@@ -28,6 +32,42 @@ void Navigator::initialize(const NavState& x0, const InitialSigmas& sig) {
   init_time_ns_ = x0.kin.t_ns;
   initial_state_ = filter_->nominal().nav_state();
   next_output_ns_ = x0.kin.t_ns;
+}
+
+void Navigator::reseed_biases(const BiasSeed& seed, const std::array<bool, 6>& axes) {
+  if (!seed.gyro_bias_radps.allFinite() || !seed.accel_bias_mps2.allFinite() || !seed.covariance.allFinite()) {
+    throw std::invalid_argument("Navigator::reseed_biases: the seed is not finite");
+  }
+  Eigen::Matrix<double, 6, 1> b_seed;
+  b_seed << seed.gyro_bias_radps, seed.accel_bias_mps2;
+  Eigen::Matrix<double, 6, 6> Ps = 0.5 * (seed.covariance + seed.covariance.transpose());
+  for (int i = 0; i < 6; ++i) {
+    if (axes[static_cast<std::size_t>(i)]) continue;
+    Ps.row(i).setZero();
+    Ps.col(i).setZero();
+  }
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(Ps, Eigen::EigenvaluesOnly).eigenvalues().minCoeff() <
+      -1e-12 * std::max(1e-30, Ps.diagonal().maxCoeff())) {
+    throw std::invalid_argument("Navigator::reseed_biases: the seed covariance is not positive semi-definite");
+  }
+  if (!initialized_) {
+    opt_.bias_seed = seed;
+    return;
+  }
+  const NominalState& x = filter_->nominal();
+  Eigen::Matrix<double, 6, 1> b;
+  b << x.gyro_bias_b, x.accel_bias_b;
+  const Eigen::MatrixXd P = filter_->covariance_copy();
+  Eigen::Matrix<double, 6, 6> Pb = Ps;
+  for (int i = 0; i < 6; ++i) {
+    const bool si = axes[static_cast<std::size_t>(i)];
+    if (si) b[i] = b_seed[i];
+    for (int j = 0; j < 6; ++j) {
+      const bool sj = axes[static_cast<std::size_t>(j)];
+      if (!si && !sj) Pb(i, j) = P(blocks::kGyroBias.idx + i, blocks::kGyroBias.idx + j);  // kept: the filter's
+    }
+  }
+  filter_->seed_biases(b.head<3>(), b.tail<3>(), Pb);
 }
 
 std::string Navigator::alignment_status() const {

@@ -8,6 +8,7 @@
 /// the initialisation time; it is emitted when the next sample with a later timestamp arrives (or at finish()),
 /// so it includes the measurements stamped at that same instant. Samples must be pushed in time order
 /// (per source; across sources as merged by time). Deterministic; no shared state between instances.
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -55,6 +56,14 @@ class Navigator {
   void push(const HeadingSample& h);
   void push(const SpeedLogSample& s);
   void push(const HeightSample& s);
+  /// Re-seeds the biases of a running filter, e.g. when an initialization that ran on the incoming data
+  /// completes: the axes set in `axes` (order gyro x y z, accel x y z) take the seed's bias and (co)variance,
+  /// the others keep the filter's own estimate and (co)variance; the covariance between the two groups and
+  /// between the bias block and the other states is cleared (as NavFilter::seed_biases does: the seed is
+  /// independent information). Before initialisation the seed is stored and applied at initialisation instead
+  /// (all axes). Throws std::invalid_argument for a non-finite seed or a covariance that is not positive
+  /// semi-definite on the seeded axes.
+  void reseed_biases(const BiasSeed& seed, const std::array<bool, 6>& axes = {true, true, true, true, true, true});
   /// End of data: fuses what is still queued (within sanity.late_tolerance_s) and emits a due solution.
   void finish();
 

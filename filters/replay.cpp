@@ -18,6 +18,7 @@ ReplayResult run_replay(const EkfConfig& cfg, const ReplayInputs& in, const Repl
   constexpr TimeNs kEnd = std::numeric_limits<TimeNs>::max();
   auto t_of = [&](auto span, std::size_t i) { return i < span.size ? span[i].t_ns : kEnd; };
   auto in_window = [&](TimeNs t) { return t >= opt.start_ns && t <= opt.end_ns; };
+  bool reseed_pending = opt.reseed.has_value();
   while (true) {
     const TimeNs ti = t_of(in.imu, i_imu);
     const TimeNs tg = t_of(in.gnss, i_gnss);
@@ -25,6 +26,10 @@ ReplayResult run_replay(const EkfConfig& cfg, const ReplayInputs& in, const Repl
     const TimeNs tl = t_of(in.speed_log, i_log);
     const TimeNs t = std::min(std::min(ti, tg), std::min(th, tl));
     if (t == kEnd) break;
+    if (reseed_pending && t >= opt.reseed->t_ns) {
+      nav.reseed_biases(opt.reseed->seed, opt.reseed->axes);
+      reseed_pending = false;
+    }
     // At equal timestamps: IMU, then GNSS, heading, speed log.
     if (ti == t) {
       const ImuSample& s = in.imu[i_imu++];

@@ -8,6 +8,7 @@
 /// Merge rule: the smallest timestamp first; at equal timestamps IMU, then GNSS, heading, speed log (so a
 /// measurement stamped at an IMU instant is fused at that instant). Each stream is expected in time order;
 /// an out-of-order sample is delivered where it stands and rejected (and counted) by the filter.
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -42,10 +43,18 @@ struct ReplayInputs {
 };
 
 /// Navigator options (output period, initial state or alignment, bias seed) plus the replay window.
+/// A bias re-seed applied before the first sample stamped at or after t_ns (Navigator::reseed_biases).
+struct ScheduledReseed {
+  TimeNs t_ns = 0;
+  BiasSeed seed;
+  std::array<bool, 6> axes{true, true, true, true, true, true};
+};
+
 struct ReplayOptions : NavigatorOptions {
   bool collect_solutions = true;  ///< also store the emitted solutions in ReplayResult::solutions
   TimeNs start_ns = std::numeric_limits<TimeNs>::min();  ///< samples before this are skipped
   TimeNs end_ns = std::numeric_limits<TimeNs>::max();    ///< samples after this are skipped
+  std::optional<ScheduledReseed> reseed;
 };
 
 struct ReplayResult {

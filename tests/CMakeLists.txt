@@ -2,7 +2,8 @@ include(GoogleTest)
 # Monte-Carlo accuracy executables (ten seeds of 30-minute voyages, re-run EKFs): labelled `monte_carlo` instead of
 # their folder. The sanitizer run of scripts/test.sh leaves them out (`-LE monte_carlo`): they add no code path
 # the single-seed tests do not run, and under ASan they would take most of the CI budget.
-set(shipnav_monte_carlo_tests test_init_initializer_accuracy_test test_init_xy_refine_test)
+# The full-length demo check (30 + 60 min voyage, initialization with xy_ceres) shares the label for the same reason.
+set(shipnav_monte_carlo_tests test_init_initializer_accuracy_test test_init_xy_refine_test test_app_demo_outage_test)
 # Every tests/<folder>/*_test.cpp becomes one executable `test_<folder>_<name>` linked against the whole engine.
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${test_srcs})

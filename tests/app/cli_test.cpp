@@ -133,15 +133,28 @@ TEST(Cli, SimulateIntoUnwritablePathIsRuntimeFailure) {
 TEST(Cli, DemoRunsWithDurationAndSeed) {
   // The default 1 Hz GNSS on the default voyage squeezed into 120 s: the hard start-up case of
   // tests/app/startup_test.cpp (it used to classify its own start-up as spoofing and coast away).
-  const CliResult r = run({"demo", "--duration-s", "120", "--seed", "5", "--set", "imu.rate_hz=50"});
+  // No outage (--outage-s 0) and an aided part shorter than the initialization window needs: the demo says it
+  // skips the initialization and navigates.
+  const CliResult r =
+      run({"demo", "--duration-s", "120", "--outage-s", "0", "--seed", "5", "--set", "imu.rate_hz=50"});
   ASSERT_EQ(r.rc, shipnav::app::kExitOk) << r.err;
   EXPECT_NE(r.out.find("seed 5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("duration       120 s"), std::string::npos) << r.out;
   // The EKF part: aligned, scored against the truth, biases reported.
   EXPECT_NE(r.out.find("final mode gnss_aided"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("horizontal position"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("bias estimates after 120 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Initialization: skipped"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Biases the filter had at the end"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
 }
+
+TEST(Cli, DemoOutageWithAnAidedPartTooShortToInitializeIsAUsageErrorNamingTheKey) {
+  const CliResult r = run({"demo", "--duration-s", "120", "--outage-s", "600", "--set", "imu.rate_hz=50"});
+  EXPECT_EQ(r.rc, shipnav::app::kExitUsage);
+  EXPECT_NE(r.err.find("init.window.min_length_s"), std::string::npos) << r.err;
+}
+
+TEST(Cli, DemoRejectsZeroRuns) { EXPECT_EQ(run({"demo", "--runs", "0"}).rc, shipnav::app::kExitUsage); }
 
 TEST(Cli, DemoRejectsNonPositiveDuration) {
   EXPECT_EQ(run({"demo", "--duration-s", "-5"}).rc, shipnav::app::kExitUsage);

@@ -102,6 +102,7 @@ TEST(DdsRun, DemoPublishesTheShipMovingWhenPaced) {
                                     {"simulation.duration_s=60", "imu.rate_hz=50", "dds.enabled=true",
                                      "dds.domain_id=132", "dds.transport=shm"});
   d.speed = 30.0;
+  d.outage_s = 0.0;  // the aided part only (60 s: too short to initialize)
   Received rx;
   io::dds::DdsSubscriber display(d.config.dds, {{DdsTopic::kNavState}, {}, {}, 1000, 0.0, true}, rx.callback());
   std::ostringstream out, err;

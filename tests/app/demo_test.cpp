@@ -1,0 +1,65 @@
+// `shipnav demo` on short voyages: the report's sections, and strategy swapping through the config only. The
+// full-length default demo is checked against bounds in tests/app/demo_outage_test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "app/demo.hpp"
+#include "app/outage_demo.hpp"
+#include "io/config.hpp"
+
+namespace shipnav::app {
+namespace {
+
+TEST(DemoOutage, TheReportPrintsTheThreeWaysAndTheInitializationTables) {
+  DemoOptions opt;
+  opt.config = io::load_config_string("", "test", {"init.xy.method=none", "imu.rate_hz=50"});
+  opt.outage_s = 600.0;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_demo(opt, out, err), 0) << out.str() << err.str();
+  const std::string s = out.str();
+  for (const char* needle :
+       {"GNSS outage of 10 min", "initialization   gyrocompass ", "ekf_convergence  gyrocompass + speed log",
+        "zero             gyrocompass", "inside 1 NM at the end", "Initialization: strategy butterworth, X/Y refinement none",
+        "shipnav initialization report", "Error |b - b_true|"}) {
+    EXPECT_NE(s.find(needle), std::string::npos) << needle << "\n" << s;
+  }
+  EXPECT_EQ(err.str(), "");  // progress off
+}
+
+TEST(DemoOutage, SwappingTheStrategyInTheConfigChangesOnlyTheStrategy) {
+  // Same voyage, two strategies: the report names the one that ran; the aided part (navigated the same way in
+  // every case) and the cases that do not use the initialization are bit-identical; the initialization case
+  // starts the outage from the other strategy's biases.
+  const auto run = [](const char* strategy) {
+    const io::Config cfg = io::load_config_string(
+        "", "test", {std::string("init.strategy=") + strategy, "init.xy.method=none", "imu.rate_hz=50",
+                     "simulation.duration_s=600", "init.window.length_s=600"});
+    OutageDemoSettings s;
+    s.outage_s = 300.0;
+    return run_outage_demo(cfg, s);
+  };
+  const OutageDemoResult a = run("median");
+  const OutageDemoResult b = run("mean");
+  ASSERT_TRUE(a.init && b.init);
+  EXPECT_EQ(a.init->strategy, "median");
+  EXPECT_EQ(b.init->strategy, "mean");
+  ASSERT_EQ(a.cases.size(), b.cases.size());
+  for (std::size_t i = 0; i < a.cases.size(); ++i) {
+    const OutageCase& ca = a.cases[i];
+    const OutageCase& cb = b.cases[i];
+    SCOPED_TRACE(std::string(to_string(ca.start)) + (ca.speed_log ? " + log" : ""));
+    EXPECT_EQ(ca.aided.horizontal_rms_m, cb.aided.horizontal_rms_m);
+    if (ca.start == BiasStart::kInitialization) {
+      EXPECT_NE(ca.bias_at_outage, cb.bias_at_outage);
+    } else {
+      EXPECT_EQ(ca.final_drift_m, cb.final_drift_m);
+      EXPECT_EQ(ca.bias_at_outage, cb.bias_at_outage);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shipnav::app
