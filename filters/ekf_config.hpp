@@ -129,7 +129,10 @@ struct GnssAidConfig {
   /// The spoofing classification trusts the filter's own drift; right after alignment (tilt from levelling on
   /// a moving ship, biases unknown) it cannot be trusted, and a fast-growing innovation is the INS's fault,
   /// not the receiver's. Until GNSS has been fused for this long since initialization, an inconsistency streak
-  /// is therefore always handled by the policy (a reset), never latched as spoofing [s].
+  /// is therefore always handled by the policy (a reset), never latched as spoofing [s]. The same applies after
+  /// a spoof hold (spoof_hold_s) ends: the clock restarts at the first fix fused after it (the INS that coasted
+  /// through the hold is no referee), and within kAlertEventHoldS of an IMU anomaly (gap, failure, rejected
+  /// sample) a streak is never latched as spoofing either (filters/error_state_ekf_impl.hpp, NOTE(ekf)).
   double spoof_min_aided_s = 60.0;
   /// A reset in that early phase also suspects the alignment: the roll / pitch error sigma is raised to at
   /// least this (cross-covariances cleared) so GNSS velocity can correct the tilt [rad].

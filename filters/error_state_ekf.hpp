@@ -183,8 +183,11 @@ class ErrorStateEkf final : public NavFilter {
   UpdateResult fuse_gnss_velocity(const GnssFix& fix);
   void gnss_rejection_streak(const GnssFix& fix, const Eigen::Vector3d& innovation);
   void reset_to_gnss(const GnssFix& fix);
-  /// GNSS has been fused for at least gnss.spoof_min_aided_s since initialization.
+  /// GNSS has been fused for at least gnss.spoof_min_aided_s since initialization (or since a spoof hold ended).
   bool gnss_established(TimeNs t_ns) const;
+  /// The INS itself is suspect: an IMU sample was rejected, or an IMU gap or failure happened, within the
+  /// last kAlertEventHoldS (the alert hold). A GNSS inconsistency then is taken as the INS's fault.
+  bool ins_suspect() const;
   Eigen::Vector3d gnss_sigma(const GnssFix& fix) const;
   bool gnss_fix_sane(const GnssFix& fix) const;
   void mark_event(TimeNs& when) { when = x_.kin.t_ns; }

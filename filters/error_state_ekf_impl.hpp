@@ -225,6 +225,21 @@ void ErrorStateEkf<N>::push(const ImuSample& s) {
     // at this sample; the solution is flagged invalid for kImuFailureInvalidS.
     ++st.failures;
     propagate_covariance();
+    // Measurements stamped inside the gap have no integrated state to be fused at, and fusing them at the end
+    // of the gap would apply a stale fix to a ship that moved on (a -30 s IMU clock step queued 20 s of fixes
+    // and pulled the solution by hundreds of metres, tests/reliability 6/clock-step-30s): dropped, counted as
+    // late and flagged.
+    while (!pending_.empty() && pending_time(pending_.front()) < s.t_ns) {
+      const Pending m = pending_.front();
+      pending_.erase(pending_.begin());
+      AidStatus* ast = &health_.gnss_position;
+      if (std::holds_alternative<HeadingSample>(m)) ast = &health_.heading;
+      if (std::holds_alternative<SpeedLogSample>(m)) ast = &health_.speed_log;
+      if (std::holds_alternative<HeightSample>(m)) ast = &health_.height;
+      ++ast->received;
+      ++ast->rejected_time;
+      mark_event(ev_meas_invalid_);
+    }
     coast_over_gap(s.t_ns);
     mark_event(ev_imu_failure_);
     prime(s);
@@ -419,6 +434,9 @@ void ErrorStateEkf<N>::enqueue(const Pending& p, AidStatus& st) {
     } else {
       ++st.received;
       ++st.rejected_time;  // too late to fuse (the filter cannot go back in time)
+      // Flagged like a timestamp going back (push_time_ok): e.g. the IMU clock stepped ahead of UTC, and
+      // every fix is now "late"; without the flag it would look like a silent receiver (gnss_missing only).
+      mark_event(ev_meas_invalid_);
     }
     return;
   }
@@ -691,13 +709,22 @@ UpdateResult ErrorStateEkf<N>::fuse_gnss_now(const GnssFix& fix) {
   }
   st.last_received_ns = fix.t_ns;
   if (spoof_latch_until_ns_ != kNever) {
-    if (fix.t_ns < spoof_latch_until_ns_) {
+    // NOTE(ekf): the hold trusts the INS to coast; after a new IMU anomaly it cannot, and holding GNSS out
+    // would only prolong coasting on a corrupted INS: the hold ends early (tests/reliability 6/clock-step).
+    if (fix.t_ns < spoof_latch_until_ns_ && !ins_suspect()) {
       // Suspected spoofing: coast, do not fuse (counted), keep the alert (PERF-RELIABILITY F3).
       ++st.rejected_other;
       st.last_rejected_ns = fix.t_ns;
       return UpdateResult::kNotUsed;
     }
     // Hold over: GNSS is re-admitted through the gate, with a fresh streak.
+    // NOTE(ekf): and, like after initialization, the drag rule is not applied again before GNSS has been fused
+    // for spoof_min_aided_s: after coasting through the hold the INS is no referee (its velocity error can be
+    // > 1 m/s with a P that does not contain it, e.g. after a clipped accelerometer), and a second spoofing
+    // classification would latch again, and again (no recovery, tests/reliability 5/imu-clip-accel-16g). A
+    // streak right after the hold is therefore handled by the policy: with a drag that outlasts the hold the
+    // engine follows GNSS again with the gnss_reset alert, as ArduPilot's EKF does after its glitch timeout.
+    gnss_aided_since_ns_ = kNever;
     spoof_latch_until_ns_ = kNever;
     gnss_spoof_suspected_ = false;
     gnss_inconsistent_ = false;
@@ -776,7 +803,13 @@ void ErrorStateEkf<N>::gnss_rejection_streak(const GnssFix& fix, const Vector3d&
   const double rate = span > 0.0 ? (streak_[newest].innovation_ne - streak_[ref].innovation_ne).norm() / span : 0.0;
   const double sigma_v = std::sqrt(std::max(0.0, P_(kVel.idx, kVel.idx) + P_(kVel.idx + 1, kVel.idx + 1)));
   const double allowed = std::max(g.reset_max_innovation_rate_floor_mps, g.reset_innovation_rate_sigma_factor * sigma_v);
-  if (rate > allowed && gnss_established(fix.t_ns)) {
+  // NOTE(ekf): the drag rule trusts the INS; right after an IMU anomaly (a gap integrated blind, rejected
+  // samples, e.g. a clock step) the INS is the likely culprit: a 2 s gap on a rolling ship leaves ~0.1 deg of
+  // heading and more of tilt error with a P that does not know it, the GNSS innovation then grows at > 1 m/s,
+  // and a spoofing classification would hold GNSS out for spoof_hold_s, coast on the corrupted INS, and latch
+  // again at the next streak (no recovery; tests/reliability 5/imu-gap-2s, 6/clock-step). Such a streak is
+  // handled by the policy (reset), like the early phase below.
+  if (rate > allowed && gnss_established(fix.t_ns) && !ins_suspect()) {
     gnss_spoof_suspected_ = true;
     if (!streak_spoof_counted_) {
       ++health_.counters.spoof_detections;
@@ -794,9 +827,24 @@ bool ErrorStateEkf<N>::gnss_established(TimeNs t_ns) const {
 }
 
 template <int N>
+bool ErrorStateEkf<N>::ins_suspect() const {
+  return recent(ev_imu_rejected_) || recent(ev_imu_gap_) || recent(ev_imu_failure_);
+}
+
+template <int N>
 void ErrorStateEkf<N>::reset_to_gnss(const GnssFix& fix) {
   const GnssAidConfig& g = cfg_.gnss;
-  if (!gnss_established(fix.t_ns)) {
+  if (ins_suspect()) {
+    // After an IMU anomaly the whole attitude is suspect (the heading too: a blind gap in a turn): raise the
+    // variance of all three psi components as below, so GNSS velocity and the gyrocompass can pull it in.
+    const double var = g.early_reset_tilt_sigma_rad * g.early_reset_tilt_sigma_rad;
+    for (int i = 0; i < 3; ++i) {
+      const double v = std::max(P_(kAtt.idx + i, kAtt.idx + i), var);
+      P_.row(kAtt.idx + i).setZero();
+      P_.col(kAtt.idx + i).setZero();
+      P_(kAtt.idx + i, kAtt.idx + i) = v;
+    }
+  } else if (!gnss_established(fix.t_ns)) {
     // Early inconsistency: the alignment's tilt is the likely culprit (levelling on a moving ship). Raise the
     // roll / pitch error variance (psi_N, psi_E) and decorrelate it, so the GNSS velocity that follows the
     // reset can pull the tilt in instead of being gated out again.

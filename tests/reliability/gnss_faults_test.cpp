@@ -19,9 +19,11 @@ using Eigen::Vector3d;
 // Scenario 1: GNSS outages
 // ---------------------------------------------------------------------------------------------------------
 
-/// Removes every fix in [t0_s, t1_s) (the receiver is silent: jammed or blocked).
-SimulatedVoyage with_outage(const SimulatedVoyage& base, double t0_s, double t1_s) {
+/// Removes every fix in [t0_s, t1_s) (the receiver is silent: jammed or blocked); without keep_log also the
+/// speed log (IMU + gyrocompass only: the worst case).
+SimulatedVoyage with_outage(const SimulatedVoyage& base, double t0_s, double t1_s, bool keep_log = false) {
   SimulatedVoyage v = base;
+  if (!keep_log) v.speed_log.clear();
   v.gnss.erase(std::remove_if(v.gnss.begin(), v.gnss.end(),
                               [&](const GnssFix& f) {
                                 const double t = rel_s(v, f.t_ns);
@@ -39,10 +41,19 @@ struct OutageFigures {
   double recovery_s = -1.0;  ///< from GNSS return to GNSS-aided with the error back at the nominal level
 };
 
-void check_outage(const char* id, const SimulatedVoyage& base, double t0_s, double dur_s, double output_s) {
+void check_outage(const char* id, const SimulatedVoyage& base, double t0_s, double dur_s, double output_s,
+                  bool with_log = false) {
   const double t1_s = t0_s + dur_s;
-  const SimulatedVoyage v = with_outage(base, t0_s, t1_s);
-  const VoyageRun r = run_voyage(v, ekf_config_for(v.config), output_s);
+  const SimulatedVoyage v = with_outage(base, t0_s, t1_s, with_log);
+  EkfConfig cfg = ekf_config_for(v.config);
+  if (with_log) {
+    // A bottom-track speed log (1 Hz, 5 cm/s) and the zero lateral / vertical hull velocity constraints, as in
+    // tests/filters/ekf_fault_test SpeedLogAndHullConstraintsBoundTheCoasting.
+    cfg.speed_log.sigma_mps = v.config.speed_log.sigma_mps;
+    cfg.hull.lateral = true;
+    cfg.hull.vertical = true;
+  }
+  const VoyageRun r = run_voyage(v, cfg, output_s);
   ASSERT_TRUE(r.all_finite()) << id;
   const double nominal_m = r.max_h_err(t0_s - 100.0, t0_s);
   OutageFigures f;
@@ -95,13 +106,27 @@ void check_outage(const char* id, const SimulatedVoyage& base, double t0_s, doub
 TEST(GnssOutage, SixtySeconds) { check_outage("1/outage-60s", base_voyage(), kFaultS, 60.0, 0.1); }
 
 const SimulatedVoyage& long_voyage() {
-  static const SimulatedVoyage v = simulate_voyage(voyage_config(4500.0, 50.0, 9));
+  static const SimulatedVoyage v = [] {
+    SimulatorConfig sc = voyage_config(4500.0, 50.0, 9);
+    sc.speed_log.enabled = true;  // an independent random stream: the other sensors' samples do not change
+    sc.speed_log.rate_hz = 1.0;
+    return simulate_voyage(sc);
+  }();
   return v;
 }
 
 TEST(GnssOutage, TenMinutes) { check_outage("1/outage-600s", long_voyage(), 600.0, 600.0, 1.0); }
 
 TEST(GnssOutage, SixtyMinutes) { check_outage("1/outage-3600s", long_voyage(), 600.0, 3600.0, 1.0); }
+
+// The same outages with the speed log and hull constraints a ship has: velocity stays observed, the error
+// grows ~linearly with the heading and log errors instead of with the free-inertial Schuler / gyro-bias terms.
+TEST(GnssOutage, TenMinutesWithSpeedLog) {
+  check_outage("1/outage-600s-speedlog", long_voyage(), 600.0, 600.0, 1.0, true);
+}
+TEST(GnssOutage, SixtyMinutesWithSpeedLog) {
+  check_outage("1/outage-3600s-speedlog", long_voyage(), 600.0, 3600.0, 1.0, true);
+}
 
 
 // ---------------------------------------------------------------------------------------------------------
@@ -332,6 +357,50 @@ void check_fast_drag(const char* id, double rate_mps) {
 
 TEST(GnssSpoofing, Drag1mps) { check_fast_drag("3/drag-1.0mps", 1.0); }
 TEST(GnssSpoofing, Drag5mps) { check_fast_drag("3/drag-5.0mps", 5.0); }
+
+TEST(GnssSpoofing, DragThatOutlastsTheHoldIsFollowedAfterItWithAnAlert) {
+  // A 1 m/s drag that never stops. Documented behaviour (NOTE(ekf) in fuse_gnss_now): GNSS is held out for
+  // spoof_hold_s after the classification; after the hold the engine cannot referee any more (it coasted for
+  // 60 s) and re-admits GNSS: the streak that follows is handled by the policy (reset) and the solution follows
+  // the spoofed track with the gnss_reset alert. What must hold: the hold is kept (never reset onto the drag
+  // during it), the coasting stays consistent, and nothing is published unflagged while it is wrong by more
+  // than the hold allows.
+  const SimulatedVoyage& v = base_voyage();
+  const EkfConfig cfg = ekf_config_for(v.config);
+  const double drag_s = 600.0 - kFaultS;
+  VoyageRun r;
+  const DragFigures d = run_drag(v, cfg, 1.0, drag_s, &r);
+  const double t_hold_end = kFaultS + d.t_spoof_s + cfg.gnss.spoof_hold_s;
+  double t_reset = -1.0;
+  for (const Epoch& e : r.epochs) {
+    if (e.t_s >= kFaultS && e.sol.health.counters.gnss_resets > 0) {
+      t_reset = e.t_s - kFaultS;
+      break;
+    }
+  }
+  double worst_ratio_hold = 0.0;
+  for (const Epoch& e : r.epochs) {
+    if (e.t_s > kFaultS + d.t_spoof_s && e.t_s < t_hold_end) {
+      worst_ratio_hold = std::max(worst_ratio_hold, e.h_err_m() / e.h_sigma_m());
+    }
+  }
+  report("3/drag-1.0mps-persistent", strf("fixes dragged at 1.0 m/s from t=%.0f s to the end (%.0f s)", kFaultS, drag_s),
+         strf("gnss_spoof_suspected +%.1f s, GNSS held out until +%.1f s, first reset onto the drag +%.1f s; "
+              "resets %llu, spoof detections %llu; end %s",
+              d.t_spoof_s, t_hold_end - kFaultS, t_reset,
+              static_cast<unsigned long long>(r.final_solution.health.counters.gnss_resets),
+              static_cast<unsigned long long>(r.final_solution.health.counters.spoof_detections),
+              describe(r.final_solution).c_str()),
+         strf("max error / sigma_h during the hold %.2f; max error %.1f m; max error of an unflagged GNSS-aided "
+              "solution %.1f m (spoofed offset at the end %.0f m)",
+              worst_ratio_hold, d.max_err_m, d.worst_unflagged_m, drag_s));
+  ASSERT_GE(d.t_spoof_s, 0.0);
+  EXPECT_LE(d.t_spoof_s, 10.0);
+  EXPECT_LT(worst_ratio_hold, 4.0);
+  ASSERT_GE(t_reset, 0.0);
+  EXPECT_GE(t_reset + kFaultS, t_hold_end - 0.3);  // never reset onto the drag during the hold
+  EXPECT_EQ(r.final_solution.health.counters.spoof_detections, 1u);  // latched once, not again and again
+}
 
 // 0.2 m/s is below the default floor (reset_max_innovation_rate_floor_mps = 0.3 m/s) and the default
 // reset_innovation_rate_sigma_factor is 0, so with the defaults the streak is classified as a jump and the
