@@ -66,7 +66,8 @@ OutageCase navigate_case(const CaseSpec& spec, const io::Config& cfg, const Simu
   // biases are replaced according to the case.
   // Without an outage, the initialization case is seeded from the start instead (as `shipnav run --bias-seed`).
   filters::ScheduledReseed reseed;
-  reseed.t_ns = t_outage_ns != INT64_MAX ? t_outage_ns : (voyage.imu.empty() ? 0 : voyage.imu.front().t_ns);
+  // After the IMU sample at the outage start, the initialization window's last (as shipnav::Engine does).
+  reseed.t_ns = t_outage_ns != INT64_MAX ? t_outage_ns + 1 : (voyage.imu.empty() ? 0 : voyage.imu.front().t_ns);
   switch (spec.start) {
     case BiasStart::kInitialization:
       if (!init) throw std::logic_error("outage demo: the initialization case needs an initialization result");
@@ -210,7 +211,8 @@ OutageDemoResult run_outage_demo(const io::Config& cfg_in, const OutageDemoSetti
     data.gnss = voyage.gnss;
     data.heading = voyage.heading;
     data.start_ns = t0_ns;
-    data.end_ns = settings.outage_s > 0.0 ? t_outage_ns : voyage.imu.back().t_ns + 1;
+    // [t0, t_outage]: the IMU sample at the outage's start is the window's last (the GNSS fix there is gone).
+    data.end_ns = (settings.outage_s > 0.0 ? t_outage_ns : voyage.imu.back().t_ns) + 1;
     init::InitConfig ic = init_config_of(cfg);
     ic.window.length_s = std::min(ic.window.length_s, aided_s - ic.window.start_s);  // the aided part only
     init::InitRunOptions iro;
