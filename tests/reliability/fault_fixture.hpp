@@ -32,7 +32,7 @@ namespace alert = filters::alert;
 
 /// printf-style formatting into a std::string (the figures of a report line).
 inline std::string strf(const char* fmt, ...) {
-  char buf[512];
+  char buf[1024];  // longer lines are truncated (vsnprintf), never overflowed
   va_list ap;
   va_start(ap, fmt);
   std::vsnprintf(buf, sizeof buf, fmt, ap);
