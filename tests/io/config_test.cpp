@@ -4,12 +4,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -951,6 +956,7 @@ TEST(ConfigExamples, ShortConfigSimulates) {
 // ---- the schema ------------------------------------------------------------------------------------------------
 
 TEST(ConfigSchema, EveryKeyRejectsAWrongTypeNamingTheKey) {
+  int walked = 0, named = 0;
   for (const KeyInfo& k : config_schema()) {
     std::string wrong;
     switch (k.type) {
@@ -962,11 +968,16 @@ TEST(ConfigSchema, EveryKeyRejectsAWrongTypeNamingTheKey) {
     const auto issues = issues_of(yaml);
     EXPECT_TRUE(names_key(issues, shown_path(k))) << k.path << " with " << yaml << "\n" << dump(issues);
     for (const auto& i : issues) EXPECT_THAT(i.message, ::testing::Not(HasSubstr("unknown key"))) << yaml;
+    ++walked;
+    named += names_key(issues, shown_path(k)) ? 1 : 0;
   }
+  std::printf("[reliability] 9/config-wrong-type: injected=a value of the wrong YAML type for each of %d schema keys; "
+              "engine=ConfigError naming the key for %d of them, no crash; figure=%d keys walked\n",
+              walked, named, walked);
 }
 
 TEST(ConfigSchema, EveryRangedKeyRejectsAnOutOfRangeValueNamingTheKey) {
-  int tested = 0;
+  int tested = 0, named = 0;
   for (const KeyInfo& k : config_schema()) {
     std::string bad;
     if (k.type == KeyType::kEnum) {
@@ -987,8 +998,76 @@ TEST(ConfigSchema, EveryRangedKeyRejectsAnOutOfRangeValueNamingTheKey) {
     const std::string yaml = yaml_setting(k.path, bad);
     const auto issues = issues_of(yaml);
     EXPECT_TRUE(names_key(issues, shown_path(k))) << k.path << " with " << yaml << "\n" << dump(issues);
+    named += names_key(issues, shown_path(k)) ? 1 : 0;
   }
   EXPECT_GT(tested, 60);
+  const int total = static_cast<int>(config_schema().size());
+  std::printf("[reliability] 9/config-out-of-range: injected=an out-of-range value for each of %d keys with a range, "
+              "a choice list or a timestamp; engine=ConfigError naming the key for %d of them, no crash; figure=%d "
+              "keys walked, %d of %d keys have no out-of-range value (booleans, free strings, unbounded integers, "
+              "record lists)\n",
+              tested, named, tested, total - tested, total);
+}
+
+/// Leaf key paths of a YAML tree, as the schema spells them: record-list fields as "<list>[].<field>", vectors
+/// and string maps (flow mappings of a kStringMap key) as one leaf.
+void collect_leaves(const YAML::Node& n, const std::string& path, std::set<std::string>* out) {
+  if (n.IsNull()) return;  // a section whose keys are all commented out ("voyage:" in configs/default.yaml)
+  const KeyInfo* k = path.empty() ? nullptr : find_key(path);
+  if (n.IsMap() && !(k && k->type == KeyType::kStringMap)) {
+    for (const auto& kv : n) {
+      const std::string name = kv.first.as<std::string>();
+      collect_leaves(kv.second, path.empty() ? name : path + "." + name, out);
+    }
+    return;
+  }
+  if (n.IsSequence() && k && k->type == KeyType::kRecordList) {
+    out->insert(path);
+    for (const auto& e : n) collect_leaves(e, path + "[]", out);
+    return;
+  }
+  out->insert(path);
+}
+
+TEST(ConfigSchema, TheWalksCoverEverySectionAndEveryKeyTheConfigsHave) {
+  // The two walks above iterate config_schema(). Check that this table is the whole configuration: every
+  // section (including init.*, init.xy.*, dds.*, filter.*, input.*, output.*) has keys in it, every mapping
+  // of config_sections() holds keys, and every key that to_yaml prints or a shipped config sets is in it.
+  std::map<std::string, int> per_section;
+  for (const KeyInfo& k : config_schema()) {
+    ++per_section[k.path.substr(0, k.path.find('.'))];
+    if (k.path.rfind("init.xy.", 0) == 0) ++per_section["init.xy"];
+  }
+  for (const char* s : {"imu", "gnss", "gyrocompass", "speed_log", "simulation", "filter", "init", "init.xy",
+                        "input", "output", "dds"}) {
+    EXPECT_GT(per_section[s], 0) << s;
+  }
+  for (const SectionInfo& sec : config_sections()) {
+    bool any = false;
+    for (const KeyInfo& k : config_schema()) any = any || k.path.rfind(sec.path + ".", 0) == 0 || k.path.rfind(sec.path + "[].", 0) == 0;
+    EXPECT_TRUE(any) << "section " << sec.path << " has no key in the schema";
+  }
+  std::set<std::string> leaves;
+  collect_leaves(YAML::Load(to_yaml(default_config())), "", &leaves);
+  const std::size_t printed = leaves.size();
+  for (const char* f : {"configs/default.yaml", "configs/sim_paper.yaml", "configs/sim_short.yaml"}) {
+    collect_leaves(YAML::LoadFile(kSourceDir + "/" + f), "", &leaves);
+  }
+  for (const std::string& p : leaves) EXPECT_NE(find_key(p), nullptr) << p << " is set in a config but not in the schema";
+  // And the other way: every printed key of the schema appears in to_yaml (record fields only with elements).
+  std::set<std::string> printed_leaves;
+  collect_leaves(YAML::Load(to_yaml(default_config())), "", &printed_leaves);
+  for (const KeyInfo& k : config_schema()) {
+    if (k.emit && k.list_path.empty()) {
+      EXPECT_EQ(printed_leaves.count(k.path), 1u) << k.path << " not printed";
+    }
+  }
+  std::string sections;
+  for (const auto& [name, n] : per_section) sections += (sections.empty() ? "" : ", ") + name + " " + std::to_string(n);
+  std::printf("[reliability] 9/config-schema-coverage: injected=none (coverage check of the walked table); "
+              "engine=schema of %zu keys, every section has keys, every key of to_yaml(defaults) (%zu) and of "
+              "configs/*.yaml (%zu distinct in all) is in it; figure=%zu keys walked (%s)\n",
+              config_schema().size(), printed, leaves.size(), config_schema().size(), sections.c_str());
 }
 
 TEST(ConfigSchema, EveryKeyHasADocAndADefaultRule) {
