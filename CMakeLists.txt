@@ -34,6 +34,7 @@ if(SHIPNAV_WITH_DDS AND EXISTS ${PROJECT_SOURCE_DIR}/io/dds/CMakeLists.txt)
 endif()
 
 add_subdirectory(app)
+include(ShipnavInstall)  # cmake --install: find_package(shipnav) (examples/embed builds against it)
 
 if(SHIPNAV_BUILD_TESTS)
   enable_testing()

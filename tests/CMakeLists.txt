@@ -23,3 +23,12 @@ foreach(src ${test_srcs})
   endif()
   gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
 endforeach()
+
+# The installed package: examples/embed built against `cmake --install` of this build and compared with
+# `shipnav run` (scripts/package_test.sh). Release build only: an ASan-instrumented install would need the
+# sanitizer runtime in the example as well, and it adds no code path of its own.
+if(NOT SHIPNAV_SANITIZE)
+  add_test(NAME Package.EmbeddedEngineBuiltAgainstTheInstallEqualsShipnavRun
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/package_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(Package.EmbeddedEngineBuiltAgainstTheInstallEqualsShipnavRun PROPERTIES LABELS package TIMEOUT 600)
+endif()
