@@ -1,6 +1,7 @@
 #include "io/config.hpp"
 
 #include <stdexcept>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,6 +20,24 @@
 #include "io/utc_time.hpp"
 
 namespace shipnav::io {
+
+namespace {
+
+/// Parser events are not needed to count documents (io/config.cpp loads the first one with YAML::Load).
+struct DocumentCounter final : YAML::EventHandler {
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+constexpr std::size_t kMaxDocuments = 16;
+
+}  // namespace
 
 using config_text::closest;
 using config_text::format_number;
@@ -382,14 +401,24 @@ class Loader {
       return {};
     }
     try {
-      std::vector<YAML::Node> docs = YAML::LoadAll(text);
-      if (docs.empty()) return YAML::Node(YAML::NodeType::Null);
-      if (docs.size() > 1) {
-        add("", "contains " + std::to_string(docs.size()) + " YAML documents; a config is one document",
+      // NOTE: not YAML::LoadAll: on some malformed inputs (",-- !!m0x1Fap\n?", found by fuzz_config) yaml-cpp
+      // 0.7's parser keeps reporting empty documents without consuming input, and LoadAll collects them until
+      // memory runs out. Count the documents with a bounded loop, then load the first.
+      std::size_t docs = 0;
+      {
+        std::istringstream in(text);
+        YAML::Parser parser(in);
+        DocumentCounter events;
+        while (docs < kMaxDocuments && parser.HandleNextDocument(events)) ++docs;
+      }
+      if (docs == 0) return YAML::Node(YAML::NodeType::Null);
+      if (docs > 1) {
+        add("", "contains " + std::string(docs >= kMaxDocuments ? "at least " : "") + std::to_string(docs) +
+                    " YAML documents; a config is one document",
             YAML::Mark::null_mark());
         return {};
       }
-      return docs.front();
+      return YAML::Load(text);
     } catch (const YAML::Exception& e) {
       ConfigIssue issue;
       issue.where = e.mark.is_null() ? source_

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang++, ASan + UBSan) and fuzzes the NMEA and CSV parsers for a bounded time,
+# Builds the libFuzzer targets (clang++, ASan + UBSan) and fuzzes the NMEA and CSV parsers and the YAML config
+# loader for a bounded time,
 # starting from the committed corpus (tests/fuzz/corpus). Exits non-zero on a crash or a broken invariant; the
 # crashing input is left as build-fuzz/crash-* (add it to the corpus as regress_<what> after the fix).
 #   FUZZ_SECONDS  seconds per target (default 60)
@@ -13,17 +14,19 @@ if ! command -v clang++ >/dev/null; then
 fi
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DSHIPNAV_FUZZ=ON -DSHIPNAV_BUILD_TESTS=OFF -DSHIPNAV_BUILD_BENCHMARKS=OFF -DSHIPNAV_WITH_DDS=OFF >/dev/null
-cmake --build "$BUILD_DIR" --target fuzz_nmea fuzz_csv
-for t in nmea csv; do
+cmake --build "$BUILD_DIR" --target fuzz_nmea fuzz_csv fuzz_config
+for t in nmea csv config; do
   dir="$BUILD_DIR/tests/fuzz"
   mkdir -p "$dir/work_$t" "$dir/artifacts_$t"  # new inputs land in work_*; the committed corpus is only read
+  max_len=4096
+  [ "$t" = config ] && max_len=16384  # the seed configs are up to 9 KB (the default file without comments)
   echo "fuzz.sh: fuzz_$t for ${FUZZ_SECONDS} s"
-  "$dir/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -max_len=4096 -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$dir/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -max_len="$max_len" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$dir/artifacts_$t/" "$dir/work_$t" "tests/fuzz/corpus/$t" 2>"$dir/fuzz_$t.log" || {
     tail -40 "$dir/fuzz_$t.log" >&2
     echo "fuzz.sh: fuzz_$t failed; the input is in $dir/artifacts_$t/" >&2
     exit 1
   }
-  grep -E "^stat::(number_of_executed_units|new_units_added|peak_rss_mb)" "$dir/fuzz_$t.log" | sed "s/^/fuzz_$t /"
+  grep -E "^stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)" "$dir/fuzz_$t.log" | sed "s/^/fuzz_$t /"
 done
 echo "fuzz.sh: no crash, no broken invariant"

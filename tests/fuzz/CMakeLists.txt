@@ -1,5 +1,7 @@
-# libFuzzer targets for the NMEA and CSV parsers (SHIPNAV_FUZZ=ON). They compile only the parser sources they
-# exercise, with coverage instrumentation and ASan + UBSan, so a fuzz build takes seconds, not the whole engine.
+# libFuzzer targets for the NMEA and CSV parsers and the YAML config loader (SHIPNAV_FUZZ=ON). The parser targets
+# compile only the parser sources they exercise, with coverage instrumentation and ASan + UBSan, so a fuzz build
+# takes seconds, not the whole engine. fuzz_config instruments the config sources (io/config*.cpp and the io
+# files they validate with) and links the nav / filters / init libraries it validates against uninstrumented.
 # scripts/fuzz.sh builds and runs them for a bounded time; .ci/run calls it.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SHIPNAV_FUZZ=ON needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
@@ -22,3 +24,18 @@ foreach(target nmea csv)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
+
+# The config loader: the io sources it needs, instrumented; the validators of the other folders from their
+# libraries (built by this tree with the same compiler, without fuzzer coverage or sanitizers: their code is
+# not what is fuzzed here).
+file(GLOB fuzz_config_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/config*.cpp)
+list(APPEND fuzz_config_srcs ${PROJECT_SOURCE_DIR}/io/dds_config.cpp ${PROJECT_SOURCE_DIR}/io/output_config.cpp
+     ${PROJECT_SOURCE_DIR}/io/filter_settings.cpp ${PROJECT_SOURCE_DIR}/io/utc_time.cpp)
+add_library(shipnav_fuzz_config_lib STATIC ${fuzz_config_srcs})
+target_include_directories(shipnav_fuzz_config_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shipnav_fuzz_config_lib PUBLIC shipnav::init shipnav::filters shipnav::nav yaml-cpp)
+target_compile_options(shipnav_fuzz_config_lib PUBLIC ${fuzz_flags} PRIVATE -fsanitize=fuzzer-no-link)
+add_executable(fuzz_config ${CMAKE_CURRENT_SOURCE_DIR}/config_fuzz.cpp)
+target_link_libraries(fuzz_config PRIVATE shipnav_fuzz_config_lib)
+target_compile_options(fuzz_config PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer,address,undefined)

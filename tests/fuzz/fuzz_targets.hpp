@@ -4,6 +4,8 @@
 // Each takes arbitrary bytes, runs them through every public entry point of one parser with several option
 // sets, and checks invariants (accounting closes, every accepted value finite and in range, times ordered).
 // They return an empty string, or a description of the first invariant that failed.
+// config_one_input needs the config loader (io/config*.cpp and what it validates against); the NMEA and CSV
+// targets do not call it, so they link without it (an unused inline function is never emitted).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,7 +13,9 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
+#include "io/config.hpp"
 #include "io/imu_csv_reader.hpp"
 #include "io/nmea_parse.hpp"
 #include "io/nmea_stream.hpp"
@@ -207,6 +211,48 @@ inline std::string csv_one_input(const std::uint8_t* data, std::size_t size) {
     if (parse_csv_time(head, u, &t) == CsvReject::kCount) return "bad reason";
   }
   if (parse_csv_double(head, &v) == CsvReject::kNone && !std::isfinite(v)) return "parse_csv_double accepted non-finite";
+  return {};
+}
+
+/// YAML config: the bytes as a config file, and each of their first three lines as a `--set` override on top
+/// of the defaults. The documented contract of load_config_string is: a valid Config, or io::ConfigError (with
+/// at least one issue and a message); any other exception is a finding. A Config that loads must survive the
+/// documented round trip: load_config_string(to_yaml(c)) loads and prints the same text again.
+inline std::string config_one_input(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  auto load = [](const std::string& yaml, const std::vector<std::string>& overrides, const char* what) -> std::string {
+    try {
+      const io::Config c = io::load_config_string(yaml, "fuzz.yaml", overrides);
+      const std::string printed = io::to_yaml(c);
+      try {
+        const io::Config back = io::load_config_string(printed, "fuzz-roundtrip.yaml");
+        if (io::to_yaml(back) != printed) return std::string(what) + ": to_yaml round trip changed the config";
+      } catch (const io::ConfigError& e) {
+        return std::string(what) + ": to_yaml output does not load: " + e.what();
+      }
+      return {};
+    } catch (const io::ConfigError& e) {
+      if (e.issues().empty()) return std::string(what) + ": ConfigError without issues";
+      // (what() is a C string: an override echoed with a NUL byte in it reads short there; the issues hold it.)
+      for (const io::ConfigIssue& i : e.issues()) {
+        if (i.message.empty()) return std::string(what) + ": ConfigError issue without a message";
+      }
+      return {};
+    } catch (const std::exception& e) {
+      return std::string(what) + ": undocumented exception: " + e.what();
+    } catch (...) {
+      return std::string(what) + ": non-standard exception";
+    }
+  };
+  if (std::string e = load(text, {}, "file"); !e.empty()) return e;
+  std::size_t pos = 0;
+  for (int i = 0; i < 3 && pos < text.size(); ++i) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(pos, end - pos);
+    if (std::string e = load("", {line}, "override"); !e.empty()) return e + " (override '" + line + "')";
+    pos = end + 1;
+  }
   return {};
 }
 

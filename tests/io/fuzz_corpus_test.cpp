@@ -1,6 +1,7 @@
 // Corpus-driven fuzzing inside the normal suite (so CI runs it under ASan + UBSan): every file of the committed
-// corpus (tests/fuzz/corpus/{nmea,csv}) and 100k deterministic random mutations of it go through both fuzz entry
-// points (tests/fuzz/fuzz_targets.hpp); none may crash, trip a sanitizer, or break an invariant. The libFuzzer
+// corpus (tests/fuzz/corpus/{nmea,csv}) and 100k deterministic random mutations of it go through both parser fuzz
+// entry points (tests/fuzz/fuzz_targets.hpp), and the config corpus (tests/fuzz/corpus/config) and 2k mutations of
+// it through the config entry point; none may crash, trip a sanitizer, or break an invariant. The libFuzzer
 // targets (tests/fuzz/*_fuzz.cpp, clang) explore further from the same corpus.
 #include <gtest/gtest.h>
 
@@ -135,6 +136,73 @@ TEST(FuzzCorpus, DeterministicMutations) {
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%d mutated inputs through both entry points in %.2f s\n", kIterations, s);
+}
+
+TEST(FuzzCorpus, CommittedConfigCorpusReplays) {
+  const auto cfg = load("config");
+  ASSERT_GE(cfg.size(), 10u);
+  std::size_t loaded = 0;
+  for (const CorpusFile& f : cfg) {
+    const auto* p = reinterpret_cast<const std::uint8_t*>(f.bytes.data());
+    EXPECT_EQ(config_one_input(p, f.bytes.size()), "") << f.name;
+    try {
+      io::load_config_string(f.bytes, f.name);
+      ++loaded;
+    } catch (const io::ConfigError&) {
+    }
+  }
+  // Meaningful seeds: the shipped configs and the sections of the default file load; the malformed ones do not.
+  EXPECT_GE(loaded, 12u);
+  EXPECT_LT(loaded, cfg.size());
+}
+
+TEST(FuzzCorpus, DeterministicConfigMutations) {
+  // YAML parsing + validation + the to_yaml round trip cost about a millisecond per input (more under ASan):
+  // 2k mutations, a few seconds.
+  const auto corpus = load("config");
+  const std::vector<std::string> tokens = {
+      ":", ": ", "- ", "\n", "\n  ", "{", "}", "[", "]", ",", "\"", "'", "&a ", "*a", "!!str ", "!!int ", "? ", "#",
+      "\t", "~", "null", "true", "no", "nan", ".inf", "-.inf", "1e999", "-1", "0", "0x1F", "1e-400",
+      "99999999999999999999", "2026-01-01T00:00:00Z", "---\n", "...\n", std::string(1, '\0'), "\xC3\xA9",
+      "imu", "rate_hz", "gnss", "outages", "init", "xy", "dds", "filter", "input", "output", "=", "."};
+  std::mt19937_64 rng(0xC0F1'6F00);
+  auto uniform = [&rng](std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(rng() % n); };
+  const int kIterations = 2000;
+  const auto start = std::chrono::steady_clock::now();
+  int failures = 0;
+  for (int it = 0; it < kIterations && failures < 5; ++it) {
+    std::string s = corpus[uniform(corpus.size())].bytes;
+    const int n_mut = 1 + static_cast<int>(uniform(4));
+    for (int m = 0; m < n_mut; ++m) {
+      const std::size_t at = uniform(s.size() + 1);
+      switch (uniform(7)) {
+        case 0:
+          if (!s.empty()) s[std::min(at, s.size() - 1)] ^= static_cast<char>(1u << uniform(8));
+          break;
+        case 1: s.insert(at, 1, static_cast<char>(rng() & 0xFF)); break;
+        case 2: s.erase(std::min(at, s.size()), 1 + uniform(16)); break;
+        case 3:
+        case 4: s.insert(at, tokens[uniform(tokens.size())]); break;
+        case 5: {
+          // Replace a value: the text after the next ": " up to the end of its line.
+          const std::size_t colon = s.find(": ", at);
+          if (colon == std::string::npos) break;
+          const std::size_t eol = s.find('\n', colon);
+          s.replace(colon + 2, (eol == std::string::npos ? s.size() : eol) - colon - 2, tokens[uniform(tokens.size())]);
+          break;
+        }
+        case 6: s.resize(at); break;
+      }
+    }
+    if (s.size() > 16384) s.resize(16384);
+    const std::string e = config_one_input(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+    if (!e.empty()) {
+      ++failures;
+      ADD_FAILURE() << "iteration " << it << ": " << e << "\ninput: " << show(s);
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%d mutated configs through the config entry point in %.2f s\n", kIterations, s);
 }
 
 }  // namespace
