@@ -22,6 +22,7 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     double speed = 0.0;
     double outage_s = 3600.0;
     std::size_t runs = 1;
+    std::string out_dir;
   };
   auto extra = std::make_shared<Extra>();
   sub->add_option("--seed", extra->seed, "simulation seed (overrides simulation.seed)");
@@ -36,6 +37,9 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
                   "outage for each way of starting it")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--out", extra->out_dir,
+                  "also write demo_tracks.csv, demo_summary.json and the initialization report here (plot them "
+                  "with tools/plot_demo.py)");
   sub->add_option("--speed", extra->speed,
                   "pace the navigation at this many times real time (0: as fast as possible), e.g. to watch it "
                   "with `shipnav echo` while publishing (--set dds.enabled=true)")
@@ -50,6 +54,7 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     demo_opt.speed = extra->speed;
     demo_opt.outage_s = extra->outage_s;
     demo_opt.runs = extra->runs;
+    demo_opt.out_dir = extra->out_dir;
     demo_opt.progress = ::isatty(STDERR_FILENO) == 1;  // a progress bar on a terminal only
     return run_demo(demo_opt, out, err);
   });

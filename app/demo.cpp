@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/dds_publisher.hpp"
+#include "app/demo_output.hpp"
 #include "app/outage_demo.hpp"
 #include "app/voyage_summary.hpp"
 #include "init/init_report.hpp"
@@ -166,6 +167,10 @@ int single_run(const DemoOptions& opt, std::ostream& out, std::ostream& err) {
   if (r.init) {
     fmt::print(out, "\nBias initialization against the injected truth (as `shipnav init` prints it)\n\n");
     out << io::render_init_text(init::make_init_report(*r.init, r.truth));
+  }
+  if (!opt.out_dir.empty()) {
+    fmt::print(out, "\nWrote (plot with /usr/bin/python3 tools/plot_demo.py {}):\n", opt.out_dir);
+    for (const std::string& p : write_demo_outputs(r, opt.out_dir)) fmt::print(out, "  {}\n", p);
   }
   return 0;
 }

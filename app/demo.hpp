@@ -5,6 +5,7 @@
 /// starting (app/outage_demo.hpp), and print the report; with runs > 1, a Monte Carlo over seeds.
 #include <cstddef>
 #include <iosfwd>
+#include <string>
 
 #include "io/config.hpp"
 
@@ -22,6 +23,8 @@ struct DemoOptions {
   std::size_t runs = 1;
   /// Draw a progress bar on `err` (the CLI sets it when stderr is a terminal).
   bool progress = false;
+  /// Also write the results into this directory (app/demo_output.hpp; plot them with tools/plot_demo.py).
+  std::string out_dir;
 };
 
 /// Returns the process exit code (0, or 1 when the filter could not align). Throws std::invalid_argument for

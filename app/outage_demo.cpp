@@ -98,6 +98,8 @@ OutageCase navigate_case(const CaseSpec& spec, const io::Config& cfg, const Simu
   filters::TruthComparator aided;
   std::size_t next_checkpoint = 0;
   c.drift_m.assign(checkpoints_s.size(), std::nan(""));
+  constexpr TimeNs kTrackPeriodNs = 1'000'000'000 - 50'000'000;  // ~1 Hz of the 10 Hz output, any phase
+  TimeNs next_track_ns = 0;
   filters::NavSolution at_outage;  // the first solution of the outage (after the re-seed)
   bool have_at_outage = false;
   const filters::ReplayResult r = filters::run_replay(ekf, in, ro, [&](const filters::NavSolution& s) {
@@ -105,6 +107,13 @@ OutageCase navigate_case(const CaseSpec& spec, const io::Config& cfg, const Simu
     if (!s.valid) return;
     const auto truth = filters::truth_at(voyage.truth, s.t_ns);
     if (!truth) return;
+    if (s.t_ns >= next_track_ns) {
+      next_track_ns = s.t_ns + kTrackPeriodNs;
+      const double kR2D = 180.0 / M_PI;
+      c.track.push_back({to_seconds(s.t_ns - voyage.imu.front().t_ns), s.state.kin.pos.lat_rad * kR2D,
+                         s.state.kin.pos.lon_rad * kR2D, truth->pos.lat_rad * kR2D, truth->pos.lon_rad * kR2D,
+                         horizontal_error_m(s, *truth), std::hypot(s.sigma_pos_ned_m.x(), s.sigma_pos_ned_m.y())});
+    }
     if (s.t_ns < t_outage_ns) {
       aided.add(s, *truth);
       return;

@@ -51,6 +51,15 @@ struct OutageDemoSettings {
 /// Progress: fraction done in [0, 1] and the stage being worked on.
 using ProgressCallback = std::function<void(double fraction, const std::string& stage)>;
 
+/// One solution of a case's track, at 1 Hz, for the report's plots.
+struct TrackPoint {
+  double t_s = 0.0;            ///< since the first IMU sample
+  double lat_deg = 0.0, lon_deg = 0.0;
+  double truth_lat_deg = 0.0, truth_lon_deg = 0.0;
+  double error_h_m = 0.0;      ///< horizontal error against the truth
+  double sigma_h_m = 0.0;      ///< reported 1-sigma horizontal (sqrt(sN^2 + sE^2))
+};
+
 /// One way of starting the outage, with or without the speed log.
 struct OutageCase {
   BiasStart start = BiasStart::kInitialization;
@@ -69,6 +78,7 @@ struct OutageCase {
   filters::FilterMode final_mode = filters::FilterMode::kUninitialized;      ///< of the last solution
   double aligned_after_s = 0.0;            ///< alignment time after the first IMU sample [s]
   filters::TruthErrorStats aided;          ///< accuracy over the aided part
+  std::vector<TrackPoint> track;           ///< 1 Hz
   bool inside_1nm() const { return final_drift_m <= kNauticalMileM; }
 };
 

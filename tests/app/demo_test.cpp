@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "app/demo.hpp"
 #include "app/outage_demo.hpp"
 #include "io/config.hpp"
+
+#include <unistd.h>
 
 namespace shipnav::app {
 namespace {
@@ -59,6 +64,47 @@ TEST(DemoOutage, SwappingTheStrategyInTheConfigChangesOnlyTheStrategy) {
       EXPECT_EQ(ca.bias_at_outage, cb.bias_at_outage);
     }
   }
+}
+
+TEST(DemoOutage, OutDirGetsTheFilesAndThePlotToolTurnsThemIntoAReport) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("shipnav_demo_out_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  DemoOptions opt;
+  opt.config = io::load_config_string("", "test",
+                                      {"init.xy.method=none", "imu.rate_hz=50", "simulation.duration_s=600",
+                                       "init.window.length_s=600"});
+  opt.outage_s = 300.0;
+  opt.out_dir = dir.string();
+  std::ostringstream out, err;
+  ASSERT_EQ(run_demo(opt, out, err), 0) << out.str() << err.str();
+  for (const char* f : {"demo_tracks.csv", "demo_summary.json", "init_report.json", "init_report.md"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  // 1 Hz tracks of the six cases over 900 s.
+  std::ifstream tracks(dir / "demo_tracks.csv");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(tracks, line);) ++rows;
+  EXPECT_GT(rows, 6u * 880u);
+  // The plot tool (Debian's python3-matplotlib, installed by scripts/setup.sh).
+  const std::string cmd = "/usr/bin/python3 " + std::string(SHIPNAV_SOURCE_DIR) + "/tools/plot_demo.py " +
+                          dir.string() + " > " + (dir / "plot.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* f : {"track.png", "drift.png", "biases.png", "report.md"}) {
+    ASSERT_TRUE(fs::exists(dir / f)) << f;
+    EXPECT_GT(fs::file_size(dir / f), 400u) << f;
+  }
+  std::ifstream md(dir / "report.md");
+  std::stringstream md_text;
+  md_text << md.rdbuf();
+  const std::string report = md_text.str();
+  EXPECT_NE(report.find("| initialization | gyrocompass + speed log |"), std::string::npos) << report;
+  EXPECT_NE(report.find("![drift](drift.png)"), std::string::npos);
+  // A directory that is not a demo's output is a clear error, not a traceback.
+  const std::string bad = "/usr/bin/python3 " + std::string(SHIPNAV_SOURCE_DIR) + "/tools/plot_demo.py " +
+                          (dir / "nothing").string() + " > /dev/null 2>&1";
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  fs::remove_all(dir);
 }
 
 }  // namespace
