@@ -834,27 +834,19 @@ bool ErrorStateEkf<N>::ins_suspect() const {
 template <int N>
 void ErrorStateEkf<N>::reset_to_gnss(const GnssFix& fix) {
   const GnssAidConfig& g = cfg_.gnss;
-  if (ins_suspect()) {
-    // After an IMU anomaly the whole attitude is suspect (the heading too: a blind gap in a turn): raise the
-    // variance of all three psi components as below, so GNSS velocity and the gyrocompass can pull it in.
-    const double var = g.early_reset_tilt_sigma_rad * g.early_reset_tilt_sigma_rad;
-    for (int i = 0; i < 3; ++i) {
-      const double v = std::max(P_(kAtt.idx + i, kAtt.idx + i), var);
-      P_.row(kAtt.idx + i).setZero();
-      P_.col(kAtt.idx + i).setZero();
-      P_(kAtt.idx + i, kAtt.idx + i) = v;
-    }
-  } else if (!gnss_established(fix.t_ns)) {
-    // Early inconsistency: the alignment's tilt is the likely culprit (levelling on a moving ship). Raise the
-    // roll / pitch error variance (psi_N, psi_E) and decorrelate it, so the GNSS velocity that follows the
-    // reset can pull the tilt in instead of being gated out again.
-    const double var = g.early_reset_tilt_sigma_rad * g.early_reset_tilt_sigma_rad;
-    for (int i = 0; i < 2; ++i) {
-      const double v = std::max(P_(kAtt.idx + i, kAtt.idx + i), var);
-      P_.row(kAtt.idx + i).setZero();
-      P_.col(kAtt.idx + i).setZero();
-      P_(kAtt.idx + i, kAtt.idx + i) = v;
-    }
+  // The attitude error components whose variance is raised (to at least early_reset_tilt_sigma_rad) and
+  // decorrelated, so that the GNSS velocity (and the gyrocompass) after the reset can pull them in instead of
+  // being gated out again:
+  //  * after an IMU anomaly the whole attitude is suspect (the heading too: a blind gap in a turn): all three;
+  //  * an early inconsistency: the alignment's tilt is the likely culprit (levelling on a moving ship): roll and
+  //    pitch (psi_N, psi_E).
+  const int raised = ins_suspect() ? 3 : (!gnss_established(fix.t_ns) ? 2 : 0);
+  const double att_var = g.early_reset_tilt_sigma_rad * g.early_reset_tilt_sigma_rad;
+  for (int i = 0; i < raised; ++i) {
+    const double v = std::max(P_(kAtt.idx + i, kAtt.idx + i), att_var);
+    P_.row(kAtt.idx + i).setZero();
+    P_.col(kAtt.idx + i).setZero();
+    P_(kAtt.idx + i, kAtt.idx + i) = v;
   }
   const Matrix3d C = x_.kin.q_nb.toRotationMatrix();
   const Geodetic antenna{fix.lat_rad, fix.lon_rad, fix.h_m};
