@@ -23,6 +23,7 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     double outage_s = 3600.0;
     std::size_t runs = 1;
     std::string out_dir;
+    int xy_landscape = 0;
   };
   auto extra = std::make_shared<Extra>();
   sub->add_option("--seed", extra->seed, "simulation seed (overrides simulation.seed)");
@@ -40,6 +41,10 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
   sub->add_option("--out", extra->out_dir,
                   "also write demo_tracks.csv, demo_summary.json and the initialization report here (plot them "
                   "with tools/plot_demo.py)");
+  sub->add_option("--xy-landscape", extra->xy_landscape,
+                  "also run the other X/Y refiner (xy_grid beside xy_ceres) and evaluate the altitude objective on "
+                  "N x N points around their paths (N^2 EKF re-runs, ~0.1 s each), for the landscape plot")
+      ->check(CLI::Range(2, 101));
   sub->add_option("--speed", extra->speed,
                   "pace the navigation at this many times real time (0: as fast as possible), e.g. to watch it "
                   "with `shipnav echo` while publishing (--set dds.enabled=true)")
@@ -55,6 +60,7 @@ void register_demo_command(CLI::App& app, CommandTable& table) {
     demo_opt.outage_s = extra->outage_s;
     demo_opt.runs = extra->runs;
     demo_opt.out_dir = extra->out_dir;
+    demo_opt.xy_landscape_points = extra->xy_landscape;
     demo_opt.progress = ::isatty(STDERR_FILENO) == 1;  // a progress bar on a terminal only
     return run_demo(demo_opt, out, err);
   });

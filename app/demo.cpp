@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -109,6 +110,16 @@ int single_run(const DemoOptions& opt, std::ostream& out, std::ostream& err) {
   settings.outage_s = opt.outage_s;
   const init::WindowOptions& w = opt.config.init.window;
   settings.initialize = opt.outage_s > 0.0 || opt.config.simulation.duration_s >= w.start_s + w.min_length_s;
+  // Files for the report: every strategy's estimate and residuals; on request the other X/Y refiner and the
+  // landscape.
+  settings.compare_strategies = !opt.out_dir.empty();
+  if (opt.xy_landscape_points > 0) {
+    if (opt.config.init_xy.method == init::XyMethod::kNone) {
+      throw std::invalid_argument("demo --xy-landscape needs an X/Y refiner (init.xy.method)");
+    }
+    settings.xy_landscape_points = opt.xy_landscape_points;
+    settings.xy_compare = {"xy_ceres", "xy_grid"};  // the selected one is skipped
+  }
 
   DdsPublisher dds(opt.config.dds);  // dds.enabled: publish the first case's solutions as they come
   ProgressBar bar(err, opt.progress);

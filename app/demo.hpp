@@ -25,6 +25,9 @@ struct DemoOptions {
   bool progress = false;
   /// Also write the results into this directory (app/demo_output.hpp; plot them with tools/plot_demo.py).
   std::string out_dir;
+  /// > 0: also run the other X/Y refiner (xy_grid beside xy_ceres, or the reverse) and evaluate the objective
+  /// landscape on this many points per axis (as many squared EKF re-runs), for the report's landscape plot.
+  int xy_landscape_points = 0;
 };
 
 /// Returns the process exit code (0, or 1 when the filter could not align). Throws std::invalid_argument for

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/difference_writer.hpp"
 #include "io/init_report_writer.hpp"
 
 namespace shipnav::app {
@@ -79,6 +80,11 @@ std::vector<std::string> write_demo_outputs(const OutageDemoResult& r, const std
   if (r.init) {
     const io::InitReportFiles f = io::write_init_report(init::make_init_report(*r.init, r.truth), dir);
     paths.insert(paths.end(), f.paths.begin(), f.paths.end());
+    if (r.init->pipeline) {
+      const fs::path p = fs::path(dir) / "init_difference.csv";
+      io::write_difference_csv(r.init->pipeline->series, p.string());
+      paths.push_back(p.string());
+    }
   }
   return paths;
 }

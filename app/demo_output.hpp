@@ -3,7 +3,8 @@
 /// @brief `shipnav demo --out DIR`: the outage demo's results as files, for tools/plot_demo.py and for a
 /// reader: demo_tracks.csv (every case at 1 Hz: position, truth, horizontal error, reported sigma),
 /// demo_summary.json (the drift table, the biases at the outage, the truth) and the initialization report
-/// (init_report.txt / .md / .json). Each file is written atomically (io::AtomicFileWriter).
+/// (init_report.txt / .md / .json, with the X/Y paths and landscape when computed) and the window's IMU - TG
+/// difference series (init_difference.csv, for the residual histograms). Each file is written atomically (io::AtomicFileWriter).
 #include <string>
 #include <vector>
 

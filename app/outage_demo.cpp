@@ -226,6 +226,9 @@ OutageDemoResult run_outage_demo(const io::Config& cfg_in, const OutageDemoSetti
     ic.window.length_s = std::min(ic.window.length_s, aided_s - ic.window.start_s);  // the aided part only
     init::InitRunOptions iro;
     iro.navigator.alignment = cfg.filter.alignment;
+    iro.compare_all = settings.compare_strategies;
+    iro.xy_compare = settings.xy_compare;
+    iro.xy_landscape_points = settings.xy_landscape_points;
     res.init = init::run_initialization(ic, cfg.filter.ekf, data, registry, iro);
     res.init_wall_s = since(t_init);
   }

@@ -46,6 +46,13 @@ struct OutageDemoSettings {
   bool initialize = true;
   /// Threads for the navigation cases (they are independent); 0: std::thread::hardware_concurrency.
   unsigned threads = 0;
+  /// Run every strategy beside the selected one (their estimates and residuals go into the report; only the
+  /// selected one is used).
+  bool compare_strategies = false;
+  /// X/Y refiners run beside init.xy.method, and the objective landscape's points per axis (0: none); see
+  /// init::InitRunOptions.
+  std::vector<std::string> xy_compare;
+  int xy_landscape_points = 0;
 };
 
 /// Progress: fraction done in [0, 1] and the stage being worked on.

@@ -113,14 +113,18 @@ struct XyRefinement {
   double final_cost = 0.0;
   std::string termination;     ///< e.g. Ceres' termination type, or "grid: loop unchanged"
   std::string message;         ///< why the guard fired, or a summary
-  /// The loop table of the grid search (METHOD.md T11): one row per 1-D scan.
-  struct ScanRow {
+  /// The search path, as drawn over the objective landscape (tools/plot_demo.py):
+  ///   xy_ceres: the start (loop 0), then the point after every successful trust-region step (Ceres'
+  ///     IterationCallback with update_state_every_iteration; loop is Ceres' iteration number);
+  ///   xy_grid: the start (0, 0), then the point after every 1-D scan (the loop table, METHOD.md T11) and every
+  ///     golden-section refinement (loops after grid_max_loops continue the count).
+  struct PathPoint {
     int loop = 0;
-    char axis = 'x';
-    double value = 0.0;
-    double cost = 0.0;
+    char axis = '-';  ///< xy_grid: the axis just scanned ('x', 'y', 'z'); '-' for the start and for Ceres
+    Eigen::Vector3d accel_bias_mps2 = Eigen::Vector3d::Zero();
+    double cost = 0.0;  ///< 0.5 sum r^2 [m^2] (Ceres: with the robust loss applied)
   };
-  std::vector<ScanRow> scans;
+  std::vector<PathPoint> path;
 };
 
 /// The horizontal accelerometer refinement. Stateless after construction; refine() is const.

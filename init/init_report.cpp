@@ -112,6 +112,8 @@ InitReport make_init_report(const InitResult& result, const std::optional<TruthB
   rep.seed = result.seed;
   rep.xy_method = result.xy_method;
   rep.xy = result.xy;
+  rep.xy_compared = result.xy_compared;
+  rep.xy_landscape = result.xy_landscape;
   rep.window_start_s = to_seconds(result.window_start_ns);
   rep.window_length_s = result.window_length_s;
   if (result.pipeline) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "init/initializer.hpp"
+#include "init/xy_landscape.hpp"
 
 namespace shipnav::init {
 
@@ -61,6 +62,8 @@ struct InitReport {
   filters::BiasSeed seed;
   std::string xy_method;
   std::optional<XyRefinement> xy;
+  std::vector<std::pair<std::string, XyRefinement>> xy_compared;  ///< refiners run beside, for comparison
+  std::optional<XyLandscape> xy_landscape;
   // Window and pipeline summary.
   double window_start_s = 0.0;   ///< since 1970 (UTC ns / 1e9)
   double window_length_s = 0.0;

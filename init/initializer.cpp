@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "init/window_select.hpp"
+#include "init/xy_config.hpp"
+#include "init/xy_objective.hpp"
 
 namespace shipnav::init {
 
@@ -179,6 +181,26 @@ InitResult run_initialization(const InitConfig& config, const filters::EkfConfig
       res.warnings.push_back("X/Y refinement (" + config.xy.method + ") kept the prior: " + xy.message);
     }
     res.timings.push_back({"X/Y refinement " + config.xy.method, since(t_stage)});
+    for (const std::string& name : options.xy_compare) {
+      if (name == config.xy.method) continue;
+      t_stage = Clock::now();
+      res.xy_compared.emplace_back(
+          name, registry.create_refiner(name, StrategyParams(config.xy.params, "init.xy"))->refine(rc));
+      res.timings.push_back({"X/Y refinement " + name + " (compared)", since(t_stage)});
+    }
+    if (options.xy_landscape_points > 0) {
+      t_stage = Clock::now();
+      const XyRefineConfig xc = xy_config_from_params(StrategyParams(config.xy.params, "init.xy"));
+      const XyObjective objective(rc, xc);
+      std::vector<const XyRefinement*> paths{&*res.xy};
+      for (const auto& c : res.xy_compared) paths.push_back(&c.second);
+      Eigen::Vector2d lo, hi;
+      xy_landscape_box(paths, {objective.prior_accel_bias().head<2>()}, xc, 0.02, &lo, &hi);
+      res.xy_landscape = compute_xy_landscape(objective, lo, hi, options.xy_landscape_points, res.xy->accel_bias_mps2.z());
+      res.timings.push_back({"X/Y landscape", since(t_stage)});
+    }
+  } else if (!options.xy_compare.empty() || options.xy_landscape_points > 0) {
+    throw std::invalid_argument("init: an X/Y comparison or landscape needs init.xy.method");
   }
   res.seed = to_bias_seed(res.final_estimate, config.seed);
   res.timings.push_back({"total", since(t_total)});

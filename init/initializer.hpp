@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "filters/ekf_config.hpp"
@@ -14,6 +15,7 @@
 #include "init/difference_pipeline.hpp"
 #include "init/init_config.hpp"
 #include "init/registry.hpp"
+#include "init/xy_landscape.hpp"
 
 namespace shipnav::init {
 
@@ -36,6 +38,13 @@ struct StrategyOutcome {
 struct InitRunOptions {
   bool compare_all = false;                 ///< run every strategy of config.compare (or every registered one)
   filters::NavigatorOptions navigator;      ///< alignment / initial state of the EKF pass and of the X/Y re-runs
+  /// Refiners run beside init.xy.method on the same window and objective, for the report and the landscape
+  /// plot (e.g. xy_grid beside xy_ceres); they do not seed the filter. Unknown names throw; the selected
+  /// refiner's own name is skipped. Needs init.xy.method.
+  std::vector<std::string> xy_compare;
+  /// > 0: the objective's landscape on xy_landscape_points^2 (bx, by) points (as many EKF re-runs) over the
+  /// box of every refiner's path, bz at the selected refiner's result (init/xy_landscape.hpp).
+  int xy_landscape_points = 0;
 };
 
 struct InitResult {
@@ -46,6 +55,8 @@ struct InitResult {
   BiasEstimate final_estimate;
   std::string xy_method;                     ///< empty: no refinement configured
   std::optional<XyRefinement> xy;
+  std::vector<std::pair<std::string, XyRefinement>> xy_compared;  ///< InitRunOptions::xy_compare, in order
+  std::optional<XyLandscape> xy_landscape;                         ///< InitRunOptions::xy_landscape_points
   filters::BiasSeed seed;                    ///< for NavigatorOptions::bias_seed
   /// The pipeline (difference series, TG, lags, motion report); null when no strategy needed it.
   std::shared_ptr<const DifferencePipelineResult> pipeline;

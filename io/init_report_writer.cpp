@@ -101,6 +101,35 @@ Json vec6(const init::Vector6d& v) {
   return j;
 }
 
+Json xy_json(const init::XyRefinement& x) {
+  Json j;
+  j["accel_bias_mps2"] = {x.accel_bias_mps2.x(), x.accel_bias_mps2.y(), x.accel_bias_mps2.z()};
+  j["refined_z"] = x.refined_z;
+  j["observable"] = x.observable;
+  j["iterations"] = x.iterations;
+  j["objective_evaluations"] = x.objective_evaluations;
+  j["initial_cost"] = x.initial_cost;
+  j["final_cost"] = x.final_cost;
+  j["termination"] = x.termination;
+  j["message"] = x.message;
+  Json path = Json::array();
+  for (const init::XyRefinement::PathPoint& p : x.path) {
+    path.push_back({{"loop", p.loop}, {"axis", std::string(1, p.axis)},
+                    {"accel_bias_mps2", {p.accel_bias_mps2.x(), p.accel_bias_mps2.y(), p.accel_bias_mps2.z()}},
+                    {"cost_m2", p.cost}});
+  }
+  j["path"] = path;
+  return j;
+}
+
+/// One line per X/Y refiner (the selected one first): result, EKF re-runs, cost.
+void xy_text(std::ostream& o, const std::string& name, const init::XyRefinement& x, bool selected) {
+  o << fmt::format("  {:<10}{:>10} x {:+.5f}  y {:+.5f}  z {:+.6f} m/s^2  {:>4} re-runs  cost {:.6g} -> {:.6g} m^2{}\n",
+                   name, selected ? "(used)" : "(compared)", x.accel_bias_mps2.x(), x.accel_bias_mps2.y(),
+                   x.accel_bias_mps2.z(), x.objective_evaluations, x.initial_cost, x.final_cost,
+                   x.observable ? "" : "  [guard: prior kept]");
+}
+
 Json axis_json(const AxisStats& s, std::size_t a) {
   Json j;
   j["axis"] = init::axis_name(a);
@@ -177,6 +206,16 @@ std::string render_init_text(const InitReport& r) {
                        m.axes[a].noise_rms * human(a), 100.0 * m.axes[a].motion_fraction, human_unit(a));
     }
     o << "Time alignment: " << lag_text(r.gnss_lag) << "; " << lag_text(r.heading_lag) << "\n\n";
+  }
+  if (r.xy) {
+    o << "X/Y refiners (altitude objective, METHOD.md section 6):\n";
+    xy_text(o, r.xy_method, *r.xy, true);
+    for (const auto& [name, x] : r.xy_compared) xy_text(o, name, x, false);
+    if (r.xy_landscape) {
+      o << fmt::format("  landscape: {} x {} points, {} EKF re-runs\n", r.xy_landscape->x_mps2.size(),
+                       r.xy_landscape->y_mps2.size(), r.xy_landscape->evaluations);
+    }
+    o << "\n";
   }
   if (!r.warnings.empty()) {
     o << "Warnings:\n";
@@ -280,16 +319,22 @@ std::string render_init_json(const InitReport& r) {
   if (!r.xy_method.empty()) {
     Json xy;
     xy["method"] = r.xy_method;
-    if (r.xy) {
-      xy["accel_bias_mps2"] = {r.xy->accel_bias_mps2.x(), r.xy->accel_bias_mps2.y(), r.xy->accel_bias_mps2.z()};
-      xy["observable"] = r.xy->observable;
-      xy["objective_evaluations"] = r.xy->objective_evaluations;
-      xy["initial_cost"] = r.xy->initial_cost;
-      xy["final_cost"] = r.xy->final_cost;
-      xy["termination"] = r.xy->termination;
-      xy["message"] = r.xy->message;
-    }
+    if (r.xy) xy.update(xy_json(*r.xy));
     j["xy"] = xy;
+  }
+  if (!r.xy_compared.empty()) {
+    Json c = Json::array();
+    for (const auto& [name, x] : r.xy_compared) {
+      Json e = xy_json(x);
+      e["method"] = name;
+      c.push_back(e);
+    }
+    j["xy_compared"] = c;
+  }
+  if (r.xy_landscape) {
+    const init::XyLandscape& l = *r.xy_landscape;
+    j["xy_landscape"] = {{"x_mps2", l.x_mps2}, {"y_mps2", l.y_mps2}, {"z_mps2", l.z_mps2},
+                         {"cost_m2", l.cost_m2}, {"evaluations", l.evaluations}};
   }
   if (r.has_pipeline) {
     Json p;

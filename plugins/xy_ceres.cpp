@@ -116,6 +116,28 @@ class AltitudeCost final : public ceres::CostFunction {
   mutable XyEvaluation cache_;
 };
 
+/// Records the start and the iterate after every successful trust-region step (the parameter block is
+/// current because Solver::Options::update_state_every_iteration is set).
+class PathRecorder final : public ceres::IterationCallback {
+ public:
+  PathRecorder(const double* x, int p, const Eigen::Vector3d& prior, XyRefinement& out)
+      : x_(x), p_(p), prior_(prior), out_(out) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    // An unsuccessful step leaves the iterate where it was (and its summary's cost is the rejected trial's).
+    if (s.iteration == 0 || s.step_is_successful) {
+      out_.path.push_back({s.iteration, '-', init::xy_full_bias(Eigen::Map<const Eigen::VectorXd>(x_, p_), prior_),
+                           s.cost});
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const double* x_;
+  int p_;
+  Eigen::Vector3d prior_;
+  XyRefinement& out_;
+};
+
 class XyCeresRefiner final : public init::XyRefiner {
  public:
   explicit XyCeresRefiner(const XyRefineConfig& config) : config_(config) {
@@ -168,6 +190,9 @@ class XyCeresRefiner final : public init::XyRefiner {
     opt.num_threads = 1;  // the parallelism is inside the cost function (concurrent EKF re-runs)
     opt.logging_type = ceres::SILENT;
     opt.minimizer_progress_to_stdout = false;
+    PathRecorder recorder(x, p, prior, out);
+    opt.update_state_every_iteration = true;
+    opt.callbacks.push_back(&recorder);
     ceres::Solver::Summary summary;
     ceres::Solve(opt, &problem, &summary);
 

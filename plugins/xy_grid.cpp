@@ -55,6 +55,7 @@ class XyGridRefiner final : public init::XyRefiner {
     Eigen::Vector3d b(0.0, 0.0, prior.z());
     out.initial_cost = cost_at(b);
     double best = out.initial_cost;
+    out.path.push_back({0, '-', b, best});
 
     auto scan = [&](int axis) {  // argmin over the grid along one axis; returns the cost there
       std::vector<Eigen::Vector3d> c;
@@ -114,12 +115,12 @@ class XyGridRefiner final : public init::XyRefiner {
     for (loop = 1; loop <= config_.grid_max_loops; ++loop) {
       const Eigen::Vector3d before = b;
       best = scan(0);
-      out.scans.push_back({loop, 'x', b.x(), best});
+      out.path.push_back({loop, 'x', b, best});
       best = scan(1);
-      out.scans.push_back({loop, 'y', b.y(), best});
+      out.path.push_back({loop, 'y', b, best});
       if (config_.joint_z) {
         best = golden(2, b.z() - z_half, b.z() + z_half, z_tol, cost_at(b));
-        out.scans.push_back({loop, 'z', b.z(), best});
+        out.path.push_back({loop, 'z', b, best});
       }
       ++out.iterations;
       if (b.x() == before.x() && b.y() == before.y() && std::fabs(b.z() - before.z()) < config_.refine_tolerance_mps2) {
@@ -138,7 +139,7 @@ class XyGridRefiner final : public init::XyRefiner {
         const double half = axis == 2 ? z_half : config_.grid_step_mps2;
         const double tol = axis == 2 ? z_tol : config_.refine_tolerance_mps2;
         best = golden(axis, b[axis] - half, b[axis] + half, tol, best);
-        out.scans.push_back({config_.grid_max_loops + 1 + refine_loops, "xyz"[axis], b[axis], best});
+        out.path.push_back({config_.grid_max_loops + 1 + refine_loops, "xyz"[axis], b, best});
       }
       ++out.iterations;
       if (((b - before).head(2).cwiseAbs().maxCoeff() <= config_.refine_tolerance_mps2) &&

@@ -2,12 +2,17 @@
 """Plot the outputs of `shipnav demo --out DIR` and write DIR/report.md embedding them.
 
 Usage: /usr/bin/python3 tools/plot_demo.py DIR
-Reads DIR/demo_tracks.csv, DIR/demo_summary.json and DIR/init_report.json (Debian's python3-numpy and
-python3-matplotlib, headless Agg backend). Writes into DIR:
-  track.png   the true track and each case's solution, the GNSS outage marked
-  drift.png   horizontal error against time for each case, with its reported 3-sigma, and the 1 NM line
-  biases.png  per axis: the truth, the initialization's estimate, and each case's bias at the outage start
-  report.md   the drift table and the three figures
+Reads DIR/demo_tracks.csv, DIR/demo_summary.json, DIR/init_report.json and, when present,
+DIR/init_difference.csv (Debian's python3-numpy and python3-matplotlib, headless Agg backend). Writes into DIR:
+  track.png         the true track and each case's solution, the GNSS outage marked
+  drift.png         horizontal error against time for each case, with its reported 3-sigma, and the 1 NM line
+  biases.png        per axis: the truth, every strategy's estimate, the final estimate (after X/Y) and each
+                    case's bias at the outage start
+  residuals.png     (with init_difference.csv) per axis, histograms of the residuals r = d - b of every
+                    strategy (the paper's residual statistics, METHOD.md section 9)
+  xy_landscape.png  (with `shipnav demo --xy-landscape N`) the altitude objective over (bx, by) with the Ceres
+                    path and the grid loop drawn over it, the truth and both results marked
+  report.md         the drift table, the X/Y refiners' table and the figures
 """
 import csv
 import json
@@ -100,26 +105,120 @@ def plot_drift(cases, summary, out):
     plt.close(fig)
 
 
+def strategy_biases(init_report):
+    """(name, 6 biases SI) of every strategy that produced an estimate, the selected one first."""
+    rows = []
+    for st in init_report.get("strategies", []):
+        if st.get("ok") and st.get("axes"):
+            rows.append((st["name"], np.array([a["bias_si"] for a in st["axes"]])))
+    return rows
+
+
 def plot_biases(summary, init_report, out):
     truth = np.array(summary["truth_bias_si"])
-    init = np.array([a["bias_si"] for a in init_report["final"]])
-    fig, axs = plt.subplots(2, 3, figsize=(13, 6))
+    final = np.array([a["bias_si"] for a in init_report["final"]])
+    strategies = strategy_biases(init_report)
+    fig, axs = plt.subplots(2, 3, figsize=(14, 4 + 0.25 * len(strategies)))
     for i, ax in enumerate(axs.flat):
         scale, unit = (R2D, "deg/s") if i < 3 else (1.0, "m/s^2")
-        names = ["truth", "init (" + summary.get("strategy", "?") + ")"]
-        values = [truth[i] * scale, init[i] * scale]
+        names, values, colors = ["truth"], [truth[i] * scale], ["k"]
+        for name, b in strategies:
+            names.append(name)
+            values.append(b[i] * scale)
+            colors.append("tab:orange")
+        names.append("final (" + (summary.get("xy_method") or "no X/Y") + ")")
+        values.append(final[i] * scale)
+        colors.append("tab:green")
         for c in summary["cases"]:
             if not c["speed_log"]:
                 names.append(c["bias_start"] + " @ outage")
                 values.append(c["bias_at_outage_si"][i] * scale)
-        colors = ["k", "tab:green"] + ["tab:blue"] * (len(values) - 2)
+                colors.append("tab:blue")
         ax.barh(range(len(values)), values, color=colors)
         ax.set_yticks(range(len(values)))
         ax.set_yticklabels(names, fontsize=7)
+        ax.invert_yaxis()
         ax.set_title(f"{AXES[i]} [{unit}]", fontsize=9)
         ax.axvline(truth[i] * scale, color="k", lw=0.8)
         ax.grid(True, axis="x", alpha=0.3)
-    fig.suptitle("Bias estimates against the truth (realised mean over the aided part)")
+    fig.suptitle("Bias estimates per strategy against the truth (realised mean over the aided part); "
+                 "accel x / y of the strategies are not observable from the difference")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def load_difference(path):
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if data.shape[1] != 7:
+        raise ValueError(f"{path}: expected 7 columns, found {data.shape[1]}")
+    return data[:, 1:]
+
+
+def plot_residuals(diff, init_report, out):
+    """Histograms of r = d - b per axis and strategy; d = IMU - TG of the initialization window."""
+    strategies = strategy_biases(init_report)
+    fig, axs = plt.subplots(2, 3, figsize=(14, 7))
+    for i, ax in enumerate(axs.flat):
+        scale, unit = (R2D, "deg/s") if i < 3 else (1.0, "m/s^2")
+        d = diff[:, i] * scale
+        # Common bins: the central 99.8 % of the mean-removed difference, so every strategy is comparable.
+        lo, hi = np.percentile(d - d.mean(), [0.1, 99.9])
+        span = max(hi - lo, 1e-12)
+        bins = np.linspace(lo - 0.25 * span, hi + 0.25 * span, 81)
+        for name, b in strategies:
+            r = d - b[i] * scale
+            rms = float(np.sqrt(np.mean(r * r)))
+            ax.hist(r, bins=bins, histtype="step", lw=1.0, label=f"{name} (mean {r.mean():+.2e}, rms {rms:.2e})")
+        ax.set_title(f"{AXES[i]} residual d - b [{unit}]", fontsize=9)
+        ax.set_yscale("log")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=5)
+    fig.suptitle(f"Residuals after bias correction, {diff.shape[0]} samples of the initialization window "
+                 "(an estimate far from the bulk shifts its histogram)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def refiners(init_report):
+    """(method, refinement dict) of the used X/Y refiner, then the compared ones."""
+    rows = []
+    xy = init_report.get("xy")
+    if xy and "path" in xy:
+        rows.append((xy["method"], xy))
+    for c in init_report.get("xy_compared", []):
+        rows.append((c["method"], c))
+    return rows
+
+
+def plot_landscape(init_report, summary, out):
+    land = init_report["xy_landscape"]
+    x = np.array(land["x_mps2"])
+    y = np.array(land["y_mps2"])
+    cost = np.array(land["cost_m2"]).reshape(len(y), len(x))
+    fig, ax = plt.subplots(figsize=(8.5, 7))
+    levels = np.linspace(np.log10(cost.min()), np.log10(cost.max()), 25)
+    cs = ax.contourf(x, y, np.log10(cost), levels=levels, cmap="viridis")
+    ax.contour(x, y, np.log10(cost), levels=levels, colors="w", linewidths=0.3, alpha=0.5)
+    fig.colorbar(cs, ax=ax, label="log10 cost 0.5 sum r^2 [m^2]")
+    styles = {"xy_ceres": ("r", "o", "-"), "xy_grid": ("w", "s", "--")}
+    for method, r in refiners(init_report):
+        color, marker, ls = styles.get(method, ("m", "^", ":"))
+        pts = np.array([p["accel_bias_mps2"][:2] for p in r["path"]])
+        if len(pts):
+            ax.plot(pts[:, 0], pts[:, 1], ls, color=color, marker=marker, ms=4, lw=1.2,
+                    label=f"{method}: {len(pts) - 1} steps, {r['objective_evaluations']} EKF re-runs")
+        b = r["accel_bias_mps2"]
+        ax.plot(b[0], b[1], marker, color=color, ms=10, mfc="none", mew=2)
+    t = summary["truth_bias_si"]
+    ax.plot(t[3], t[4], "*", color="gold", ms=16, mec="k", label="truth")
+    ax.set_xlim(x[0], x[-1])
+    ax.set_ylim(y[0], y[-1])
+    ax.set_xlabel("accel x bias [m/s^2]")
+    ax.set_ylabel("accel y bias [m/s^2]")
+    ax.set_title(f"X/Y altitude objective ({len(x)} x {len(y)} EKF re-runs, accel z {land['z_mps2']:+.5f} m/s^2)")
+    ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -129,20 +228,33 @@ def fmt_drift(m):
     return "-" if m is None else (f"{m:.0f} m" if m < 10000 else f"{m / 1852.0:.1f} NM")
 
 
-def write_report(summary, d):
+def write_report(summary, init_report, figures, d):
     lines = ["# shipnav demo report", ""]
     lines.append(f"Seed {summary['seed']}: {summary['aided_s'] / 60:.0f} min with GNSS (the initialization window, "
                  f"strategy {summary.get('strategy', '-')}, X/Y {summary.get('xy_method') or 'none'}), then a "
                  f"{summary['outage_s'] / 60:.0f} min GNSS outage.")
     lines.append("")
     cps = summary["checkpoints_s"]
-    lines.append("| bias start | aiding | " + " | ".join(f"{c / 60:.0f} min" for c in cps) + " | inside 1 NM |")
-    lines.append("|---|---|" + "---|" * len(cps) + "---|")
+    lines.append("| bias start | aiding | " + "".join(f"{c / 60:.0f} min | " for c in cps) +
+                 "end of outage | inside 1 NM |")
+    lines.append("|---|---|" + "---|" * len(cps) + "---|---|")
     for c in summary["cases"]:
         aid = "gyrocompass + speed log" if c["speed_log"] else "gyrocompass"
-        lines.append(f"| {c['bias_start']} | {aid} | " + " | ".join(fmt_drift(x) for x in c["drift_m"]) +
-                     f" | {'yes' if c['inside_1nm'] else 'no'} |")
-    lines += ["", "![track](track.png)", "", "![drift](drift.png)", "", "![biases](biases.png)", ""]
+        lines.append(f"| {c['bias_start']} | {aid} | " + "".join(fmt_drift(x) + " | " for x in c["drift_m"]) +
+                     f"{fmt_drift(c['final_drift_m'])} | {'yes' if c['inside_1nm'] else 'no'} |")
+    rows = refiners(init_report)
+    if rows:
+        t = summary["truth_bias_si"]
+        lines += ["", "| X/Y refiner | accel x [m/s^2] | accel y [m/s^2] | error x | error y | EKF re-runs | "
+                  "final cost [m^2] | used |", "|---|---|---|---|---|---|---|---|"]
+        for i, (method, r) in enumerate(rows):
+            b = r["accel_bias_mps2"]
+            lines.append(f"| {method} | {b[0]:+.5f} | {b[1]:+.5f} | {b[0] - t[3]:+.5f} | {b[1] - t[4]:+.5f} | "
+                         f"{r['objective_evaluations']} | {r['final_cost']:.6g} | "
+                         f"{'yes' if i == 0 else 'compared'}{'' if r['observable'] else ' (guard: prior kept)'} |")
+    lines.append("")
+    for f in figures:
+        lines += [f"![{f[:-4]}]({f})", ""]
     with open(os.path.join(d, "report.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines))
 
@@ -164,11 +276,24 @@ def main():
     if summary.get("format") != "shipnav-demo-summary":
         print(f"plot_demo: {d}/demo_summary.json is not a shipnav demo summary", file=sys.stderr)
         return 1
+    figures = ["track.png", "drift.png", "biases.png"]
     plot_track(cases, summary, os.path.join(d, "track.png"))
     plot_drift(cases, summary, os.path.join(d, "drift.png"))
     plot_biases(summary, init_report, os.path.join(d, "biases.png"))
-    write_report(summary, d)
-    for n in ("track.png", "drift.png", "biases.png", "report.md"):
+    diff_path = os.path.join(d, "init_difference.csv")
+    if os.path.exists(diff_path):
+        try:
+            diff = load_difference(diff_path)
+        except (OSError, ValueError) as e:
+            print(f"plot_demo: cannot read {diff_path}: {e}", file=sys.stderr)
+            return 1
+        plot_residuals(diff, init_report, os.path.join(d, "residuals.png"))
+        figures.append("residuals.png")
+    if "xy_landscape" in init_report:
+        plot_landscape(init_report, summary, os.path.join(d, "xy_landscape.png"))
+        figures.append("xy_landscape.png")
+    write_report(summary, init_report, figures, d)
+    for n in figures + ["report.md"]:
         print(os.path.join(d, n))
     return 0
 

@@ -13,6 +13,7 @@
 #include "app/outage_demo.hpp"
 #include "io/config.hpp"
 
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 namespace shipnav::app {
@@ -105,6 +106,62 @@ TEST(DemoOutage, OutDirGetsTheFilesAndThePlotToolTurnsThemIntoAReport) {
                           (dir / "nothing").string() + " > /dev/null 2>&1";
   EXPECT_NE(std::system(bad.c_str()), 0);
   fs::remove_all(dir);
+}
+
+TEST(DemoOutage, LandscapeRunGivesTheRefinerPathsResidualsAndTheirPlots) {
+  // --xy-landscape: the other refiner (xy_grid) beside xy_ceres, the objective on N x N points, the
+  // difference series; the plot tool draws the residual histograms and the landscape with both paths.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("shipnav_demo_land_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  DemoOptions opt;
+  opt.config = io::load_config_string(
+      "", "test",
+      {"init.xy.method=xy_ceres", "init.xy.rerun_covariance_interval_s=0.2", "init.xy.grid_min_mps2=-0.02",
+       "init.xy.grid_max_mps2=0.08", "imu.rate_hz=50", "simulation.duration_s=600", "init.window.length_s=600"});
+  opt.outage_s = 120.0;
+  opt.out_dir = dir.string();
+  opt.xy_landscape_points = 3;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_demo(opt, out, err), 0) << out.str() << err.str();
+  EXPECT_NE(out.str().find("xy_grid   (compared)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("landscape: 3 x 3 points, 9 EKF re-runs"), std::string::npos) << out.str();
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "init_report.json"));
+  ASSERT_EQ(j["xy"]["method"], "xy_ceres");
+  ASSERT_GE(j["xy"]["path"].size(), 2u);
+  ASSERT_EQ(j["xy_compared"].size(), 1u);
+  EXPECT_EQ(j["xy_compared"][0]["method"], "xy_grid");
+  EXPECT_EQ(j["xy_compared"][0]["path"][1]["axis"], "x");
+  EXPECT_EQ(j["xy_landscape"]["cost_m2"].size(), 9u);
+  // Every strategy was run for the report (the selected one is used).
+  EXPECT_GE(j["strategies"].size(), 6u);
+  // The difference series: a header and one row per grid point of the window.
+  std::ifstream diff(dir / "init_difference.csv");
+  std::string header;
+  std::getline(diff, header);
+  EXPECT_EQ(header, "t_s,d_gyro_x_radps,d_gyro_y_radps,d_gyro_z_radps,d_accel_x_mps2,d_accel_y_mps2,d_accel_z_mps2");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(diff, line);) ++rows;
+  EXPECT_EQ(rows, j["pipeline"]["grid_points"].get<std::size_t>());
+
+  const std::string cmd = "/usr/bin/python3 " + std::string(SHIPNAV_SOURCE_DIR) + "/tools/plot_demo.py " +
+                          dir.string() + " > " + (dir / "plot.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* f : {"residuals.png", "xy_landscape.png"}) {
+    ASSERT_TRUE(fs::exists(dir / f)) << f;
+    EXPECT_GT(fs::file_size(dir / f), 400u) << f;
+  }
+  std::ifstream md(dir / "report.md");
+  std::stringstream md_text;
+  md_text << md.rdbuf();
+  EXPECT_NE(md_text.str().find("| xy_grid |"), std::string::npos) << md_text.str();
+  EXPECT_NE(md_text.str().find("![xy_landscape](xy_landscape.png)"), std::string::npos);
+  fs::remove_all(dir);
+
+  // Without an X/Y refiner there is no landscape to draw: a clear error.
+  DemoOptions none = opt;
+  none.config = io::load_config_string("", "test", {"init.xy.method=none", "simulation.duration_s=600"});
+  EXPECT_THROW(run_demo(none, out, err), std::invalid_argument);
 }
 
 }  // namespace

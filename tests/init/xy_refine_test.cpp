@@ -122,8 +122,9 @@ TEST(XyRefine, DISABLED_GridBesideCeresOnTheSameWindow) {
     print_row("xy_grid", p == 0 ? "sim" : "real", g);
     print_row("xy_ceres", p == 0 ? "sim" : "real", k);
     std::printf("[xy] grid loop table (%s): %s\n", p == 0 ? "sim" : "real", rg.termination.c_str());
-    for (const XyRefinement::ScanRow& s : rg.scans) {
-      std::printf("[xy]   loop %2d  %c = %+.5f  cost %.6g\n", s.loop, s.axis, s.value, s.cost);
+    for (const XyRefinement::PathPoint& s : rg.path) {
+      std::printf("[xy]   loop %2d  %c: x %+.5f y %+.5f  cost %.6g\n", s.loop, s.axis, s.accel_bias_mps2.x(),
+                  s.accel_bias_mps2.y(), s.cost);
     }
     EXPECT_TRUE(g.observable);
     EXPECT_LT(std::fabs(g.err.x()), kBound);
@@ -132,8 +133,8 @@ TEST(XyRefine, DISABLED_GridBesideCeresOnTheSameWindow) {
     // than Ceres' by more than the refinement resolution allows, and Ceres needs far fewer re-runs.
     EXPECT_LE(rc.final_cost, rg.final_cost * (1.0 + 1e-3));
     EXPECT_LT(5 * k.evals, g.evals);
-    ASSERT_FALSE(rg.scans.empty());
-    EXPECT_EQ(rg.scans.front().axis, 'x');  // X first (Q14)
+    ASSERT_GE(rg.path.size(), 2u);
+    EXPECT_EQ(rg.path[1].axis, 'x');  // X first (Q14)
   }
 }
 
