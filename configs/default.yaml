@@ -305,8 +305,10 @@ init:
     function_tolerance: 1.0e-10             # xy_ceres: relative cost-decrease tolerance; range (0, 1]
     gradient_tolerance: 1.0e-12             # xy_ceres: projected-gradient tolerance; range (0, 1]
     parameter_tolerance: 1.0e-06            # xy_ceres: relative step tolerance; range (0, 1]
-    grid_min_mps2: -0.2                     # [m/s^2] xy_grid: lower end of the scanned range; range [-10, 10]
-    grid_max_mps2: 0.2                      # [m/s^2] xy_grid: upper end of the scanned range; range [-10, 10]
+    rerun_open_gates: true                  # the re-runs fuse every GNSS fix and heading without the chi-square gates and never reset, so the objective is smooth in the candidate (with the gates it has cliffs and false minima); outliers then reach the residuals (use loss huber)
+    coarse_points: 5                        # xy_ceres: start from the best of the strategy's estimate and an N x N grid over [grid_min_mps2, grid_max_mps2]^2 (N^2 EKF re-runs; finds the right basin for large biases); 0: the estimate only; range [0, 51]
+    grid_min_mps2: -0.2                     # [m/s^2] xy_grid (and the xy_ceres coarse stage): lower end of the scanned range; range [-10, 10]
+    grid_max_mps2: 0.2                      # [m/s^2] xy_grid (and the xy_ceres coarse stage): upper end of the scanned range; range [-10, 10]
     grid_step_mps2: 0.01                    # [m/s^2] xy_grid: grid step (the paper's 0.01); range (0, 10]
     grid_max_loops: 10                      # xy_grid: maximum x-then-y loops (and refinement passes); range [1, 100]
     refine_tolerance_mps2: 1.0e-04          # [m/s^2] xy_grid: golden-section refinement below the grid step down to this interval; range (0, 10]

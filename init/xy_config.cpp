@@ -85,6 +85,9 @@ std::string XyRefineConfig::validate() const {
     return bad("grid_step_mps2", "gives more than 10000 grid points");
   }
   if (grid_max_loops < 1 || grid_max_loops > 100) return bad("grid_max_loops", "must be in [1, 100]");
+  if (coarse_points != 0 && (coarse_points < 2 || coarse_points > 51)) {
+    return bad("coarse_points", "must be 0 (off) or in [2, 51]");
+  }
   if (!(positive(refine_tolerance_mps2) && refine_tolerance_mps2 <= grid_step_mps2)) {
     return bad("refine_tolerance_mps2", "must be > 0 and <= init.xy.grid_step_mps2");
   }
@@ -100,7 +103,7 @@ const std::vector<std::string>& xy_param_keys() {
   static const std::vector<std::string> keys{
       "method",           "joint_z",           "residual",           "increment_interval_s", "skip_initial_s", "vertical_velocity",
       "rerun_covariance_interval_s", "lower_mps2",       "upper_mps2",        "loss",               "loss_scale_m",         "diff_step_mps2", "diff_step_z_mps2",
-      "max_iterations",   "function_tolerance", "gradient_tolerance", "parameter_tolerance",  "grid_min_mps2",
+      "max_iterations",   "function_tolerance", "gradient_tolerance", "parameter_tolerance",  "coarse_points", "rerun_open_gates", "grid_min_mps2",
       "grid_max_mps2",    "grid_step_mps2",    "grid_max_loops",     "refine_tolerance_mps2", "parallel",
       "threads",          "guard_max_sigma_mps2", "guard_max_condition"};
   return keys;
@@ -126,6 +129,8 @@ StrategyParams to_params(const XyRefineConfig& c, const std::string& prefix) {
       {"function_tolerance", fmt(c.function_tolerance)},
       {"gradient_tolerance", fmt(c.gradient_tolerance)},
       {"parameter_tolerance", fmt(c.parameter_tolerance)},
+      {"coarse_points", std::to_string(c.coarse_points)},
+      {"rerun_open_gates", c.rerun_open_gates ? "true" : "false"},
       {"grid_min_mps2", fmt(c.grid_min_mps2)},
       {"grid_max_mps2", fmt(c.grid_max_mps2)},
       {"grid_step_mps2", fmt(c.grid_step_mps2)},
@@ -190,6 +195,8 @@ XyRefineConfig xy_config_from_params(const StrategyParams& p, const XyRefineConf
   c.function_tolerance = p.number("function_tolerance", d.function_tolerance, 1e-30, 1.0);
   c.gradient_tolerance = p.number("gradient_tolerance", d.gradient_tolerance, 1e-30, 1.0);
   c.parameter_tolerance = p.number("parameter_tolerance", d.parameter_tolerance, 1e-30, 1.0);
+  c.coarse_points = static_cast<int>(p.integer("coarse_points", d.coarse_points, 0, 51));
+  c.rerun_open_gates = p.boolean("rerun_open_gates", d.rerun_open_gates);
   c.grid_min_mps2 = p.number("grid_min_mps2", d.grid_min_mps2, -10.0, 10.0);
   c.grid_max_mps2 = p.number("grid_max_mps2", d.grid_max_mps2, -10.0, 10.0);
   c.grid_step_mps2 = p.number("grid_step_mps2", d.grid_step_mps2, 1e-9, 10.0);

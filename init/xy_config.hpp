@@ -78,14 +78,24 @@ struct XyRefineConfig {
   /// the EKF re-run and the curvature of the objective (tests/init/xy_objective_test.cpp,
   /// DifferenceStepStudy): flat from 1e-5 to 1e-2 for x / y.
   double diff_step_mps2 = 1e-4;
-  /// Central-difference step on accel z (joint_z) [m/s^2]. NOTE: the innovations are ~250x more sensitive
-  /// to z than to x / y and stop being linear in z above ~1e-5 m/s^2 (measured: the derivative moves by 1 %
-  /// at 1e-4, 7 % at 1e-3, and is constant to 1e-6 relative for 1e-8 .. 1e-5), so z takes its own step.
+  /// Central-difference step on accel z (joint_z) [m/s^2]. NOTE: the innovations are ~270x more sensitive
+  /// to z than to x / y. With the re-runs' gates open (rerun_open_gates) the derivative is constant to 1e-6
+  /// relative from 1e-6 to 1e-3 and far off at 1e-2; with the filter's gates it moved by 1 % at 1e-4 and 7 %
+  /// at 1e-3. z takes its own step.
   double diff_step_z_mps2 = 1e-6;
   int max_iterations = 30;
   double function_tolerance = 1e-10;   ///< Ceres: relative cost decrease
   double gradient_tolerance = 1e-12;   ///< Ceres: max-norm of the projected gradient
   double parameter_tolerance = 1e-6;   ///< Ceres: relative step size
+  /// Ceres' coarse global stage: the start is the best of the strategy's estimate and a coarse_points x
+  /// coarse_points grid over [grid_min, grid_max]^2 (one concurrent batch of EKF re-runs); 0: start at the
+  /// strategy's estimate. A local method from the unobservable x / y ~ 0 ends in the wrong basin for large
+  /// biases (the real-data pair 0.0405 / 0.1615: 6 of 10 seeds 0.13-0.16 m/s^2 off without it).
+  int coarse_points = 5;
+  /// The re-runs fuse every GNSS fix and heading (gates at p = 1 - 1e-12) and never reset, so that the
+  /// objective is smooth in the candidate (see XyObjective); false: the filter's own gates and resets.
+  /// Outliers of the window then reach the residuals: use loss huber / cauchy against them.
+  bool rerun_open_gates = true;
 
   /// The paper's coordinate-descent loop (METHOD.md 6.2 / Q14).
   double grid_min_mps2 = -0.2;

@@ -68,6 +68,17 @@ XyObjective::XyObjective(const RefineContext& context, const XyRefineConfig& con
   ekf_.freeze_accel_bias = true;
   ekf_.gnss.use_height = config.residual == XyResidual::kInnovation;
   if (config.rerun_covariance_interval_s > 0.0) ekf_.covariance_interval_s = config.rerun_covariance_interval_s;
+  if (config.rerun_open_gates) {
+    // NOTE: with the filter's gates, a candidate far from the truth gets GNSS / heading updates rejected and
+    // position resets, each a jump in the residuals: on the default demo voyage the cost had cliffs and
+    // local minima away from the truth (the landscape plot of `shipnav demo --xy-landscape`), and both
+    // refiners ended on the guard. With the gates at p = 1 - 1e-12 (chi-square ~55 / 60 for 2 / 3 dof) and
+    // no resets the re-run is a smooth function of the candidate and the cost a single smooth basin.
+    constexpr double kOpen = 1.0 - 1e-12;
+    ekf_.gnss.gate_probability_pos = ekf_.gnss.gate_probability_vel = kOpen;
+    ekf_.heading.gate_probability = ekf_.speed_log.gate_probability = kOpen;
+    ekf_.gnss.reset_enabled = false;
+  }
   if (const std::string err = ekf_.validate(); !err.empty()) {
     throw std::invalid_argument("X/Y refinement: invalid filter configuration: " + err);
   }

@@ -68,9 +68,18 @@ void init_xy_keys(Keys& k) {
            SHIPNAV_CFG(init_xy.gradient_tolerance));
   k.number("parameter_tolerance", kNoUnit, open_closed(0.0, 1.0), 1e-6, "xy_ceres: relative step tolerance",
            SHIPNAV_CFG(init_xy.parameter_tolerance));
-  k.number("grid_min_mps2", kMps2, closed(-10.0, 10.0), -0.2, "xy_grid: lower end of the scanned range",
+  k.boolean("rerun_open_gates", true,
+            "the re-runs fuse every GNSS fix and heading without the chi-square gates and never reset, so the "
+            "objective is smooth in the candidate (with the gates it has cliffs and false minima); outliers then "
+            "reach the residuals (use loss huber)",
+            SHIPNAV_CFG(init_xy.rerun_open_gates));
+  k.integer("coarse_points", closed(0, 51), 5,
+            "xy_ceres: start from the best of the strategy's estimate and an N x N grid over [grid_min_mps2, "
+            "grid_max_mps2]^2 (N^2 EKF re-runs; finds the right basin for large biases); 0: the estimate only",
+            SHIPNAV_CFG(init_xy.coarse_points));
+  k.number("grid_min_mps2", kMps2, closed(-10.0, 10.0), -0.2, "xy_grid (and the xy_ceres coarse stage): lower end of the scanned range",
            SHIPNAV_CFG(init_xy.grid_min_mps2));
-  k.number("grid_max_mps2", kMps2, closed(-10.0, 10.0), 0.2, "xy_grid: upper end of the scanned range",
+  k.number("grid_max_mps2", kMps2, closed(-10.0, 10.0), 0.2, "xy_grid (and the xy_ceres coarse stage): upper end of the scanned range",
            SHIPNAV_CFG(init_xy.grid_max_mps2));
   k.number("grid_step_mps2", kMps2, open_closed(0.0, 10.0), 0.01, "xy_grid: grid step (the paper's 0.01)",
            SHIPNAV_CFG(init_xy.grid_step_mps2));

@@ -1,6 +1,7 @@
 // xy_ceres: the X/Y (optionally X/Y/Z) accelerometer bias as a bounded nonlinear least-squares problem over
 // the per-epoch altitude residuals of init::XyObjective (METHOD.md 6.3-6.4, Q12-Q15), solved with Ceres'
-// Levenberg-Marquardt trust region (dense QR; p <= 3 parameters, N ~ 10^4 residuals).
+// Levenberg-Marquardt trust region (dense QR; p <= 3 parameters, N ~ 10^4 residuals), started from the best
+// point of a coarse grid (init.xy.coarse_points; see the coarse stage in refine()).
 //
 // Derivatives: one EKF re-run per residual vector, so the Jacobian is by central differences on the whole
 // residual vector (2p re-runs, evaluated concurrently; the residuals at the point itself are cached from the
@@ -8,7 +9,8 @@
 // (init.xy.diff_step_mps2 = 1e-4 m/s^2 for x / y, diff_step_z_mps2 = 1e-6 for z) is justified by the step study
 // in tests/init/xy_objective_test.cpp: for x / y the derivative is flat to ~1e-6 relative from 1e-5 to
 // 1e-2 m/s^2 (the innovations are linear in x / y there) and round-off shows below 1e-6 (3e-3 relative at
-// 1e-8); for z it is constant up to 1e-5 and moves by 1 % at 1e-4 (the z response is ~250x stronger).
+// 1e-8); for z it is constant from 1e-6 to 1e-3 with the re-runs' gates open (it moved by 1 % at 1e-4 with the
+// filter's gates), and the z response is ~270x stronger.
 #include <ceres/ceres.h>
 
 #include <cmath>
@@ -123,8 +125,9 @@ class PathRecorder final : public ceres::IterationCallback {
   PathRecorder(const double* x, int p, const Eigen::Vector3d& prior, XyRefinement& out)
       : x_(x), p_(p), prior_(prior), out_(out) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    // An unsuccessful step leaves the iterate where it was (and its summary's cost is the rejected trial's).
-    if (s.iteration == 0 || s.step_is_successful) {
+    // The start (iteration 0) is recorded by the refiner with its coarse stage; an unsuccessful step leaves the
+    // iterate where it was (and its summary's cost is the rejected trial's).
+    if (s.iteration > 0 && s.step_is_successful) {
       out_.path.push_back({s.iteration, '-', init::xy_full_bias(Eigen::Map<const Eigen::VectorXd>(x_, p_), prior_),
                            s.cost});
     }
@@ -159,6 +162,36 @@ class XyCeresRefiner final : public init::XyRefiner {
                        " clamped into the bounds";
         x[i] = std::min(std::max(x[i], config_.lower_mps2[i]), config_.upper_mps2[i]);
       }
+    }
+    // Coarse global stage: the objective has more than one basin when a bias is large (a horizontal bias of
+    // 0.16 m/s^2 is a 0.9 deg tilt, past the small-angle range of the error-state filter), and a local method
+    // started at the strategy's (unobservable, ~0) x / y can end in the wrong one. The start is the best of
+    // the prior and a coarse_points x coarse_points grid over [grid_min, grid_max]^2 (z at the prior), one
+    // concurrent batch of EKF re-runs.
+    const Eigen::Vector3d start_prior(x[0], x[1], x[2]);
+    std::vector<Eigen::Vector3d> starts{start_prior};
+    const int coarse = config_.coarse_points;
+    if (coarse >= 2) {
+      for (int iy = 0; iy < coarse; ++iy) {
+        for (int ix = 0; ix < coarse; ++ix) {
+          const double fx = static_cast<double>(ix) / (coarse - 1), fy = static_cast<double>(iy) / (coarse - 1);
+          Eigen::Vector3d c = start_prior;
+          c.x() = config_.grid_min_mps2 + fx * (config_.grid_max_mps2 - config_.grid_min_mps2);
+          c.y() = config_.grid_min_mps2 + fy * (config_.grid_max_mps2 - config_.grid_min_mps2);
+          for (int i = 0; i < 2; ++i) c[i] = std::min(std::max(c[i], config_.lower_mps2[i]), config_.upper_mps2[i]);
+          starts.push_back(c);
+        }
+      }
+    }
+    const std::vector<XyEvaluation> start_costs = objective.evaluate_many(starts);
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < starts.size(); ++i) {
+      if (start_costs[i].missing == 0 && start_costs[i].cost < start_costs[best].cost) best = i;
+    }
+    out.path.push_back({0, '-', start_prior, start_costs[0].cost});
+    if (best != 0) {
+      out.path.push_back({0, 'c', starts[best], start_costs[best].cost});
+      for (int i = 0; i < p; ++i) x[i] = starts[best][i];
     }
 
     ceres::Problem::Options popt;
@@ -197,7 +230,7 @@ class XyCeresRefiner final : public init::XyRefiner {
     ceres::Solve(opt, &problem, &summary);
 
     out.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
-    out.initial_cost = summary.initial_cost;
+    out.initial_cost = out.path.front().cost;  // at the strategy's estimate, before the coarse stage
     out.final_cost = summary.final_cost;
     out.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " + summary.message;
     out.accel_bias_mps2 = init::xy_full_bias(Eigen::Map<const Eigen::VectorXd>(x, p), prior);

@@ -34,10 +34,24 @@ TEST(XyLandscape, CeresPathRunsFromTheStartToTheResultDownhill) {
   const Eigen::Vector3d prior = short_case().context.strategy_estimate.bias.tail<3>();
   EXPECT_EQ(r.path.front().accel_bias_mps2, prior);  // inside the bounds: not clamped
   EXPECT_DOUBLE_EQ(r.path.front().cost, r.initial_cost);
+  // Then the coarse stage's best grid point when it beats the estimate (loop 0, axis 'c'), then the
+  // successful trust-region steps.
   for (std::size_t i = 1; i < r.path.size(); ++i) {
-    EXPECT_LT(r.path[i].cost, r.path[i - 1].cost) << i;  // successful steps only
-    EXPECT_GT(r.path[i].loop, r.path[i - 1].loop) << i;
+    EXPECT_LT(r.path[i].cost, r.path[i - 1].cost) << i;
+    if (r.path[i].axis == 'c') {
+      EXPECT_EQ(i, 1u);
+      EXPECT_EQ(r.path[i].loop, 0);
+    } else {
+      EXPECT_GT(r.path[i].loop, r.path[i - 1].loop) << i;
+    }
   }
+  // Without the coarse stage Ceres starts where the estimate is.
+  XyRefineConfig local = config();
+  local.coarse_points = 0;
+  const XyRefinement l = plugins::make_xy_ceres_refiner(local)->refine(short_case().context);
+  ASSERT_GE(l.path.size(), 2u);
+  EXPECT_NE(l.path[1].axis, 'c');
+  EXPECT_LT(l.objective_evaluations, r.objective_evaluations);
   ASSERT_TRUE(r.observable) << r.message;
   EXPECT_EQ(r.path.back().accel_bias_mps2, r.accel_bias_mps2);
   EXPECT_DOUBLE_EQ(r.path.back().cost, r.final_cost);

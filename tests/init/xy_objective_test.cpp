@@ -107,11 +107,12 @@ TEST(XyObjective, DifferenceStepStudy) {
       EXPECT_LT((d[5] - ref).norm() / ref.norm(), 1e-4) << axis;
       EXPECT_GT((d[0] - ref).norm() / ref.norm(), 1e-4) << axis;
     } else {
-      // z: linear only below ~1e-5 (steps 1e-8 .. 1e-5 agree to 1e-4 relative), curvature shows at 1e-4:
-      // the default diff_step_z_mps2 = 1e-6 sits in the plateau.
-      EXPECT_LT((d[0] - d[2]).norm() / d[2].norm(), 1e-4);
-      EXPECT_LT((d[3] - d[2]).norm() / d[2].norm(), 1e-4);
-      EXPECT_GT((d[4] - d[2]).norm() / d[2].norm(), 1e-3);
+      // z (~270x the x / y response): with the re-runs' gates open (init.xy.rerun_open_gates) linear from
+      // 1e-6 to 1e-3 (those steps agree to 1e-6 relative; measured 4e-7), far outside it at 1e-2. With the
+      // filter's gates the derivative already moved by 1 % at 1e-4 (gate decisions). The default
+      // diff_step_z_mps2 = 1e-6 sits in the plateau.
+      for (int i : {3, 4, 5}) EXPECT_LT((d[static_cast<std::size_t>(i)] - d[2]).norm() / d[2].norm(), 1e-5) << i;
+      EXPECT_GT((d[6] - d[2]).norm() / d[2].norm(), 1e-3);
     }
   }
 }

@@ -98,11 +98,10 @@ void ceres_over_seeds(double ax, double ay, const char* pair) {
 
 TEST(XyRefine, CeresRecoversTheSimulationPairOverTenSeeds) { ceres_over_seeds(0.039, 0.016, "sim"); }
 
-// DISABLED (measured, failing): with the real-data pair the start (TG strategy: y = -0.0025) is 0.164 m/s^2 off,
-// a ~1 deg tilt the height-aided re-run absorbs with gate rejections; the objective is not smooth there and
-// Ceres ends 0.13-0.16 m/s^2 off on 6 of 10 seeds (4 seeds within 9e-3). Needs a coarse global stage (e.g. the
-// grid's first loop) before Ceres; see the report of issue 5.
-TEST(XyRefine, DISABLED_CeresRecoversTheRealDataPairOverTenSeeds) { ceres_over_seeds(0.0405, 0.1615, "real"); }
+// The real-data pair: the start (TG strategy: y = -0.0025) is 0.164 m/s^2 off, a ~1 deg tilt. Started there
+// Ceres ended 0.13-0.16 m/s^2 off on 6 of 10 seeds (gate rejections in the re-runs made the objective rugged);
+// the coarse stage (init.xy.coarse_points) and the open re-run gates (init.xy.rerun_open_gates) fix both.
+TEST(XyRefine, CeresRecoversTheRealDataPairOverTenSeeds) { ceres_over_seeds(0.0405, 0.1615, "real"); }
 
 // DISABLED for time: ~350 re-runs per grid refinement (~50 s on the shared machine); run with
 // --gtest_also_run_disabled_tests or bench_xy.
