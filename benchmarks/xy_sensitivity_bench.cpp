@@ -1,7 +1,7 @@
 // Sensitivity of the X/Y refinement (xy_ceres, default config) to what the paper names as future work: the
 // window length (10, 20, 30, 60 min), the sea state (calm, moderate, rough) and the manoeuvring (straight,
-// turns, zig-zag). One factor at a time around the reference (30 min, moderate sea, zig-zag), three seeds per
-// point, the simulation pair (0.039, 0.016) m/s^2. Counters: rms_err_x_mps2 / rms_err_y_mps2 (over the seeds
+// turns, zig-zag). One factor at a time around the reference (30 min, moderate sea, zig-zag), five seeds per
+// point (seeds 1-5), the simulation pair (0.039, 0.016) m/s^2. Counters: rms_err_x_mps2 / rms_err_y_mps2 (over the seeds
 // where the guard let the estimate through), guard_fired (seeds that kept the prior), ekf_reruns (mean).
 // One iteration per point: a refinement is seconds. The table of the README / issue 5 note comes from here:
 //   build/benchmarks/bench_xy_sensitivity_bench --benchmark_counters_tabular=true
@@ -38,7 +38,7 @@ void BM_XySensitivity(benchmark::State& state) {
   const int sea = static_cast<int>(state.range(1));
   const int manoeuvre = static_cast<int>(state.range(2));
   const std::unique_ptr<XyRefiner> refiner = plugins::make_xy_ceres_refiner(testing::test_xy_config());
-  constexpr int kSeeds = 3;
+  constexpr int kSeeds = 5;
   double sx2 = 0.0, sy2 = 0.0, reruns = 0.0;
   int used = 0, guarded = 0;
   for (auto _ : state) {
