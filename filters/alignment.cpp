@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "filters/error_state.hpp"
+#include "filters/imu_saturation.hpp"
 #include "nav/earth.hpp"
 #include "nav/rotation.hpp"
 
@@ -59,6 +60,7 @@ void MovingAligner::push(const ImuSample& s) {
     w /= to_seconds(s.dt_ns);
   }
   if (f.norm() > ekf_.sanity.max_accel_mps2 || s.gyro.norm() > ekf_.sanity.max_gyro_radps * 10.0) return;
+  if (imu_saturated(s, ekf_.sanity)) return;  // clipped: as the filter does (filters/imu_saturation.hpp)
   if (!have_imu_) {
     first_imu_ns_ = s.t_ns;
   } else {

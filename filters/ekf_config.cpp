@@ -165,6 +165,8 @@ std::string EkfConfig::validate() const {
   SHIPNAV_CHECK(need_prob("height.gate_probability", height.gate_probability));
   SHIPNAV_CHECK(need_pos("sanity.max_gyro_radps", sanity.max_gyro_radps));
   SHIPNAV_CHECK(need_pos("sanity.max_accel_mps2", sanity.max_accel_mps2));
+  SHIPNAV_CHECK(need_nonneg("sanity.accel_full_scale_mps2", sanity.accel_full_scale_mps2));
+  SHIPNAV_CHECK(need_nonneg("sanity.gyro_full_scale_radps", sanity.gyro_full_scale_radps));
   SHIPNAV_CHECK(need_pos("sanity.imu_gap_warn_s", sanity.imu_gap_warn_s));
   SHIPNAV_CHECK(need_pos("sanity.imu_gap_fail_s", sanity.imu_gap_fail_s));
   if (sanity.imu_gap_fail_s < sanity.imu_gap_warn_s) return "sanity.imu_gap_fail_s must be >= imu_gap_warn_s";
@@ -178,6 +180,7 @@ std::string EkfConfig::validate() const {
   SHIPNAV_CHECK(need_pos("health.heading_missing_alert_s", health.heading_missing_alert_s));
   SHIPNAV_CHECK(need_pos("health.speed_log_missing_alert_s", health.speed_log_missing_alert_s));
   SHIPNAV_CHECK(need_pos("health.pd_check_interval_s", health.pd_check_interval_s));
+  SHIPNAV_CHECK(need_nonneg("health.imu_missing_publish_s", health.imu_missing_publish_s));
 #undef SHIPNAV_CHECK
   return {};
 }

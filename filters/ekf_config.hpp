@@ -114,13 +114,21 @@ struct GnssAidConfig {
   int reset_min_rejections = 5;        ///< consecutive position rejections before the streak counts
   double reset_min_duration_s = 5.0;   ///< ... spanning at least this long (<= 10 s: IMO integrity warning)
   GnssInconsistencyPolicy inconsistency_policy = GnssInconsistencyPolicy::kReset;
-  /// Classification of an inconsistency streak by the rate of change of the horizontal innovation over the
-  /// last reset_min_duration_s: steady (<= max(floor, factor * sigma_v)) is a jump / relocation or an INS drift
-  /// after an outage -> the policy applies; faster is a drag (spoofing) -> kGnssSpoofSuspected, never followed.
-  /// NOTE(ekf): factor defaults to 0 (absolute floor only): with a MEMS IMU sigma_v exceeds 1 m/s within
-  /// ~30 s of coasting, and a sigma-scaled rule would then follow a 1 m/s spoofer.
-  double reset_max_innovation_rate_floor_mps = 0.3;
-  double reset_innovation_rate_sigma_factor = 0.0;
+  /// Classification of an inconsistency streak by the rate of change r of the horizontal innovation over the
+  /// last reset_min_duration_s: steady (|r| <= max(floor, factor * sigma_r)) is a jump / relocation or an INS
+  /// drift after an outage -> the policy applies; faster is a drag (spoofing) -> kGnssSpoofSuspected, never
+  /// followed. sigma_r is the predicted 1-sigma of r if the fix only jumped (filters/innovation_rate.hpp):
+  /// sqrt(P_vN + P_vE + (R_N + R_E)(t0) / T^2 + (R_N + R_E)(t1) / T^2), the INS's horizontal velocity
+  /// uncertainty plus the receiver's position noise differenced over the span T.
+  /// NOTE(ekf): defaults (derivation in filters/innovation_rate.hpp): factor 3 is a false-alarm probability of
+  /// exp(-9) = 1.2e-4 per evaluated epoch for a 2-D Gaussian r (Rayleigh tail); the floor of 0.1 m/s is twice
+  /// the RTK Doppler velocity sigma (sigma_velocity_mps = 0.05 m/s), the accuracy the aided INS velocity was
+  /// calibrated to: an INS whose P claims better is not believed better than that. GNSS-aided, sigma_r is
+  /// 0.01-0.03 m/s, so the floor binds and a 0.2 m/s drag is detected; after a coast sigma_r is large (0.5 m/s
+  /// after 60 s with this IMU), so a post-outage drift is still reset, at the price that a drag slower than
+  /// 3 sigma_r right after a coast is not detected (the INS cannot referee it then).
+  double reset_max_innovation_rate_floor_mps = 0.1;
+  double reset_innovation_rate_sigma_factor = 3.0;
   /// After a spoofing classification GNSS is not fused (and never reset to) for this long: the filter coasts
   /// and says so; afterwards GNSS is re-admitted through the gate and the streak logic starts afresh [s].
   double spoof_hold_s = 60.0;
@@ -185,6 +193,16 @@ struct HeightAidConfig {
 struct InputSanityConfig {
   double max_gyro_radps = 10.0;       ///< |omega| above this: absurd [rad/s]
   double max_accel_mps2 = 200.0;      ///< |f| above this: absurd [m/s^2]
+  /// Saturation (clipping) detector, filters/imu_saturation.hpp: a sample with any accelerometer component at
+  /// or beyond kSaturationFraction of this full scale is clipped: not integrated (the interval is bridged like a
+  /// rejected sample), counted, flagged imu_saturated; 0 disables [m/s^2].
+  /// NOTE(ekf): the paper's IMU range is not documented (METHOD.md T1 gives noise only); the default is the
+  /// typical MEMS full scale of +-16 g (PERF-RELIABILITY F8). A ship's navigation never sees 16 g (slamming
+  /// peaks are shocks of a few ms), so with an IMU of larger range nothing usable is dropped; an IMU with a
+  /// smaller range must configure its own, or its clipped samples pass (up to max_accel_mps2).
+  double accel_full_scale_mps2 = 16.0 * 9.80665;
+  /// The same for the gyro components [rad/s]; default +-2000 deg/s (typical MEMS, F8); 0 disables.
+  double gyro_full_scale_radps = 2000.0 * kDeg;
   double imu_gap_warn_s = 0.1;        ///< an IMU interval longer than this is counted as a gap [s]
   double imu_gap_fail_s = 10.0;       ///< longer than this: IMU failure, integration restarts [s]
   double max_speed_mps = 51.4;        ///< 100 kn; GNSS velocity / speed log above this is absurd
@@ -201,6 +219,11 @@ struct HealthConfig {
   double heading_missing_alert_s = 3.0;
   double speed_log_missing_alert_s = 10.0;  ///< only once a speed log has been seen
   double pd_check_interval_s = 1.0;      ///< full Cholesky check of P at this period [s]
+  /// When the aiding samples' time runs ahead of the filter (no IMU sample accepted: IMU silent, or its stamps
+  /// behind, e.g. a backward IMU clock step) by more than this, the Navigator publishes a solution at every
+  /// output instant anyway: the filter's state extrapolated at constant velocity with the covariance coasted,
+  /// flagged imu_missing and invalid; 0 disables [s].
+  double imu_missing_publish_s = 1.0;
 };
 
 /// All options of the filter.

@@ -78,6 +78,10 @@ class NavFilter {
   /// Copy of P (num_states x num_states). Not for the hot path.
   virtual Eigen::MatrixXd covariance_copy() const = 0;
   virtual NavSolution solution() const = 0;
+  /// The solution extrapolated to t_ns > time_ns() without IMU data (constant velocity, P coasted over the
+  /// interval with the IMU noise model), alert imu_missing, valid false. For publishing while the IMU is silent
+  /// or its samples are unusable; the filter itself is not changed.
+  virtual NavSolution coasted_solution(TimeNs t_ns) const = 0;
   virtual HealthReport health() const = 0;
   virtual const EkfConfig& config() const = 0;
 };
@@ -140,6 +144,7 @@ class ErrorStateEkf final : public NavFilter {
   const NominalState& nominal() const override { return x_; }
   Eigen::MatrixXd covariance_copy() const override { return P_; }
   NavSolution solution() const override;
+  NavSolution coasted_solution(TimeNs t_ns) const override;
   HealthReport health() const override;
   const EkfConfig& config() const override { return cfg_; }
 
@@ -171,6 +176,9 @@ class ErrorStateEkf final : public NavFilter {
   void prime(const ImuSample& s);
   void mechanize(const ImuSample& s);
   void coast_over_gap(TimeNs t_end);
+  /// Phi and Qd of one of `steps` coasting steps over T seconds (unaccelerated linearisation at the current
+  /// state, the cached gravity gradient): used by coast_over_gap and coasted_solution.
+  void coast_transition(double T, Mat& F, Mat& Qc, Mat& Phi, Mat& Qd, int& steps) const;
   void enqueue(const Pending& p, AidStatus& st);
   bool push_time_ok(TimeNs t_ns, TimeNs& last_ns, AidStatus& st);
   void process_pending_up_to(TimeNs t_ns);
@@ -229,6 +237,7 @@ class ErrorStateEkf final : public NavFilter {
   HealthReport health_;
   TimeNs ev_imu_rejected_ = kNever, ev_imu_gap_ = kNever, ev_imu_failure_ = kNever;
   TimeNs ev_cov_repair_ = kNever, ev_gnss_reset_ = kNever, ev_meas_invalid_ = kNever;
+  TimeNs ev_imu_saturated_ = kNever;
   bool gnss_inconsistent_ = false;
   bool gnss_spoof_suspected_ = false;
   TimeNs gnss_aided_since_ns_ = kNever;  ///< first fused GNSS position since initialization
@@ -239,6 +248,7 @@ class ErrorStateEkf final : public NavFilter {
   struct StreakEntry {
     TimeNs t_ns;
     Eigen::Vector2d innovation_ne;
+    Eigen::Vector2d sigma_ne;  ///< the fix's horizontal position sigma (R) [m]
   };
   static constexpr int kStreakCapacity = 256;
   std::array<StreakEntry, kStreakCapacity> streak_{};

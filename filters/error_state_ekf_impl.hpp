@@ -12,6 +12,8 @@
 #include <stdexcept>
 
 #include "filters/gating.hpp"
+#include "filters/imu_saturation.hpp"
+#include "filters/innovation_rate.hpp"
 #include "filters/measurements/gnss_position.hpp"
 #include "filters/measurements/gnss_velocity.hpp"
 #include "filters/measurements/heading.hpp"
@@ -196,6 +198,15 @@ void ErrorStateEkf<N>::push(const ImuSample& s) {
     mark_event(ev_imu_rejected_);
     return;
   }
+  // After the absurdity check: a value beyond it is no reading of this IMU at all (rejected_range), one at its
+  // full scale is a real reading that clipped.
+  if (imu_saturated(s, cfg_.sanity)) {
+    // A clipped sample (PERF-RELIABILITY F8) is dropped like any rejected one: the next good sample bridges the
+    // interval (rate samples are interpolated across it, an IMU gap beyond imu_gap_warn_s is flagged as such).
+    ++st.rejected_saturated;
+    mark_event(ev_imu_saturated_);
+    return;
+  }
   if (!initialized_) {
     ++st.rejected_before_init;
     return;
@@ -369,9 +380,7 @@ void ErrorStateEkf<N>::propagate_covariance() {
 }
 
 template <int N>
-void ErrorStateEkf<N>::coast_over_gap(TimeNs t_end) {
-  const double T = to_seconds(t_end - x_.kin.t_ns);
-  if (!(T > 0.0)) return;
+void ErrorStateEkf<N>::coast_transition(double T, Mat& F, Mat& Qc, Mat& Phi, Mat& Qd, int& steps) const {
   LinearizationPoint lp;
   lp.pos = x_.kin.pos;
   lp.v_n = x_.kin.v_n;
@@ -380,11 +389,20 @@ void ErrorStateEkf<N>::coast_over_gap(TimeNs t_end) {
   lp.C_diag_f = lp.C_nb * (lp.C_nb.transpose() * lp.f_n).asDiagonal();
   lp.gyro_scale_b = x_.gyro_scale_b;
   lp.accel_scale_b = x_.accel_scale_b;
-  lp.gravity_gradient = gravity_gradient();
-  build_system_matrix<N>(lp, cfg_.imu, F_);
-  build_noise_density<N>(lp.C_nb, x_.gyro_scale_b, x_.accel_scale_b, cfg_.imu, Qc_);
-  const int steps = std::max(1, static_cast<int>(std::ceil(T / 1.0)));
-  discretize<N>(F_, Qc_, T / steps, Phi_, Qd_);
+  lp.gravity_gradient = grav_grad_;
+  build_system_matrix<N>(lp, cfg_.imu, F);
+  build_noise_density<N>(lp.C_nb, x_.gyro_scale_b, x_.accel_scale_b, cfg_.imu, Qc);
+  steps = std::max(1, static_cast<int>(std::ceil(T / 1.0)));
+  discretize<N>(F, Qc, T / steps, Phi, Qd);
+}
+
+template <int N>
+void ErrorStateEkf<N>::coast_over_gap(TimeNs t_end) {
+  const double T = to_seconds(t_end - x_.kin.t_ns);
+  if (!(T > 0.0)) return;
+  (void)gravity_gradient();  // refreshes the cache coast_transition reads
+  int steps = 1;
+  coast_transition(T, F_, Qc_, Phi_, Qd_, steps);
   for (int i = 0; i < steps; ++i) {
     tmp_.noalias() = Phi_ * P_;
     P_.noalias() = tmp_ * Phi_.transpose();
@@ -783,7 +801,8 @@ void ErrorStateEkf<N>::gnss_rejection_streak(const GnssFix& fix, const Vector3d&
     streak_start_ns_ = fix.t_ns;
     streak_head_ = 0;
   }
-  streak_[streak_head_] = StreakEntry{fix.t_ns, innovation.head<2>()};
+  const Vector3d fix_sigma = gnss_sigma(fix);
+  streak_[streak_head_] = StreakEntry{fix.t_ns, innovation.head<2>(), fix_sigma.head<2>()};
   streak_head_ = (streak_head_ + 1) % kStreakCapacity;
   streak_size_ = std::min(streak_size_ + 1, kStreakCapacity);
   const int n = health_.gnss_position.consecutive_rejections;
@@ -799,17 +818,20 @@ void ErrorStateEkf<N>::gnss_rejection_streak(const GnssFix& fix, const Vector3d&
     const int idx = (oldest + i) % kStreakCapacity;
     if (to_seconds(fix.t_ns - streak_[idx].t_ns) >= g.reset_min_duration_s) ref = idx;
   }
-  const double span = to_seconds(streak_[newest].t_ns - streak_[ref].t_ns);
-  const double rate = span > 0.0 ? (streak_[newest].innovation_ne - streak_[ref].innovation_ne).norm() / span : 0.0;
-  const double sigma_v = std::sqrt(std::max(0.0, P_(kVel.idx, kVel.idx) + P_(kVel.idx + 1, kVel.idx + 1)));
-  const double allowed = std::max(g.reset_max_innovation_rate_floor_mps, g.reset_innovation_rate_sigma_factor * sigma_v);
+  // The jump-or-drag test, filters/innovation_rate.hpp (equations (1), (2) there).
+  const StreakEntry& e0 = streak_[ref];
+  const StreakEntry& e1 = streak_[newest];
+  const InnovationRateTest rt = innovation_rate_test(
+      e0.innovation_ne, e0.sigma_ne, e0.t_ns, e1.innovation_ne, e1.sigma_ne, e1.t_ns,
+      P_(kVel.idx, kVel.idx) + P_(kVel.idx + 1, kVel.idx + 1), g.reset_max_innovation_rate_floor_mps,
+      g.reset_innovation_rate_sigma_factor);
   // NOTE(ekf): the drag rule trusts the INS; right after an IMU anomaly (a gap integrated blind, rejected
   // samples, e.g. a clock step) the INS is the likely culprit: a 2 s gap on a rolling ship leaves ~0.1 deg of
   // heading and more of tilt error with a P that does not know it, the GNSS innovation then grows at > 1 m/s,
   // and a spoofing classification would hold GNSS out for spoof_hold_s, coast on the corrupted INS, and latch
   // again at the next streak (no recovery; tests/reliability 5/imu-gap-2s, 6/clock-step). Such a streak is
   // handled by the policy (reset), like the early phase below.
-  if (rate > allowed && gnss_established(fix.t_ns) && !ins_suspect()) {
+  if (rt.drag && gnss_established(fix.t_ns) && !ins_suspect()) {
     gnss_spoof_suspected_ = true;
     if (!streak_spoof_counted_) {
       ++health_.counters.spoof_detections;
@@ -828,7 +850,7 @@ bool ErrorStateEkf<N>::gnss_established(TimeNs t_ns) const {
 
 template <int N>
 bool ErrorStateEkf<N>::ins_suspect() const {
-  return recent(ev_imu_rejected_) || recent(ev_imu_gap_) || recent(ev_imu_failure_);
+  return recent(ev_imu_rejected_) || recent(ev_imu_gap_) || recent(ev_imu_failure_) || recent(ev_imu_saturated_);
 }
 
 template <int N>
@@ -1056,6 +1078,7 @@ std::uint32_t ErrorStateEkf<N>::current_alerts() const {
   if (recent(ev_imu_failure_)) a |= alert::kImuFailure;
   if (recent(ev_cov_repair_)) a |= alert::kCovarianceRepaired;
   if (recent(ev_meas_invalid_)) a |= alert::kMeasurementRejected;
+  if (recent(ev_imu_saturated_)) a |= alert::kImuSaturated;
   return a;
 }
 
@@ -1065,6 +1088,37 @@ HealthReport ErrorStateEkf<N>::health() const {
   h.mode = current_mode();
   h.alerts = current_alerts();
   return h;
+}
+
+template <int N>
+NavSolution ErrorStateEkf<N>::coasted_solution(TimeNs t_ns) const {
+  NavSolution s = solution();
+  const double T = to_seconds(t_ns - x_.kin.t_ns);
+  s.alerts |= alert::kImuMissing;
+  s.health.alerts = s.alerts;
+  s.valid = false;
+  if (!initialized_ || !(T > 0.0)) return s;
+  // NOTE(ekf): what coast_over_gap does at the end of an IMU failure, on copies: the position moves on at the
+  // last velocity, P is coasted with the IMU noise model. That P does not contain the ship's own acceleration
+  // over the interval (a turn at 5 m/s and 1 deg/s: 0.09 m/s^2, 4 m after 10 s), which is one reason the
+  // solution is published invalid; it is the best position there is, and a display sees the engine alive and
+  // why it has no IMU solution.
+  Mat F = Mat::Zero(), Qc = Mat::Zero(), Phi = Mat::Zero(), Qd = Mat::Zero();
+  int steps = 1;
+  coast_transition(T, F, Qc, Phi, Qd, steps);
+  Mat P = P_;
+  for (int i = 0; i < steps; ++i) P = (Phi * P * Phi.transpose() + Qd).eval();
+  s.t_ns = t_ns;
+  s.state.kin.t_ns = t_ns;
+  s.state.kin.pos = position_inject(x_.kin.pos, x_.kin.v_n * T);
+  const Vec sd = P.diagonal().cwiseMax(0.0).cwiseSqrt();
+  s.sigma_pos_ned_m = sd.template segment<3>(kPos.idx);
+  s.sigma_vel_ned_mps = sd.template segment<3>(kVel.idx);
+  s.sigma_att_ned_rad = sd.template segment<3>(kAtt.idx);
+  const Matrix3d J = euler_jacobian(x_.kin.q_nb.toRotationMatrix());
+  const Matrix3d Prpy = J * P.template block<3, 3>(kAtt.idx, kAtt.idx) * J.transpose();
+  s.sigma_rpy_rad = Prpy.diagonal().cwiseMax(0.0).cwiseSqrt();
+  return s;
 }
 
 template <int N>

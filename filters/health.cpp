@@ -31,6 +31,8 @@ std::string alerts_to_string(std::uint32_t mask) {
       {alert::kImuFailure, "imu_failure"},
       {alert::kCovarianceRepaired, "covariance_repaired"},
       {alert::kMeasurementRejected, "measurement_rejected"},
+      {alert::kImuSaturated, "imu_saturated"},
+      {alert::kImuMissing, "imu_missing"},
   };
   std::string s;
   for (const auto& n : kNames) {

@@ -37,6 +37,8 @@ inline constexpr std::uint32_t kImuGap = 1u << 10;             ///< event: IMU i
 inline constexpr std::uint32_t kImuFailure = 1u << 11;         ///< event: IMU interval > imu_gap_fail_s
 inline constexpr std::uint32_t kCovarianceRepaired = 1u << 12; ///< event: P lost positive definiteness
 inline constexpr std::uint32_t kMeasurementRejected = 1u << 13;///< event: a measurement failed input sanity
+inline constexpr std::uint32_t kImuSaturated = 1u << 14;       ///< event: an IMU sample at full scale (clipped), not used
+inline constexpr std::uint32_t kImuMissing = 1u << 15;         ///< solution extrapolated without IMU (Navigator)
 }  // namespace alert
 
 /// Comma-separated names of the set alert bits ("" when none), e.g. "gnss_missing,heading_rejected".
@@ -76,11 +78,12 @@ struct ImuStatus {
   std::uint64_t rejected_range = 0;      ///< |omega| or |f| beyond the configured limits, bad dt_ns
   std::uint64_t rejected_time = 0;       ///< timestamp repeated or going back
   std::uint64_t rejected_before_init = 0;
+  std::uint64_t rejected_saturated = 0;  ///< a component at full scale (clipped); not in the DDS message yet
   std::uint64_t gaps = 0;                ///< intervals > imu_gap_warn_s
   std::uint64_t failures = 0;            ///< intervals > imu_gap_fail_s (integration restarted)
   TimeNs last_ns = kNever;
   std::uint64_t rejected_total() const {
-    return rejected_nonfinite + rejected_range + rejected_time + rejected_before_init;
+    return rejected_nonfinite + rejected_range + rejected_time + rejected_before_init + rejected_saturated;
   }
 };
 

@@ -96,14 +96,31 @@ void Navigator::push(const ImuSample& s) {
   filter_->push(s);
   if (filter_->time_ns() >= next_output_ns_) {
     emit_due_ = true;
-    next_output_ns_ = interval_ns_ > 0
-                          ? next_output_ns_ + interval_ns_ * ((filter_->time_ns() - next_output_ns_) / interval_ns_ + 1)
-                          : filter_->time_ns() + 1;
+    advance_output_past(filter_->time_ns());
+  }
+}
+
+void Navigator::advance_output_past(TimeNs t) {
+  next_output_ns_ = interval_ns_ > 0 ? next_output_ns_ + interval_ns_ * ((t - next_output_ns_) / interval_ns_ + 1) : t + 1;
+}
+
+void Navigator::publish_coasted_up_to(TimeNs t) {
+  const double lag_s = cfg_.health.imu_missing_publish_s;
+  if (!initialized_ || !(lag_s > 0.0) || !on_solution_ || interval_ns_ <= 0) return;
+  if (t - filter_->time_ns() <= from_seconds(lag_s)) return;
+  // NOTE(ekf): in time-ordered input an aiding sample this far ahead of the filter means no usable IMU sample
+  // exists up to it (tests/reliability 6/clock-step-30s: a -30 s IMU clock step left 20 s without a solution).
+  // Each due output instant up to t is published as an extrapolation; a due regular solution went out first
+  // (emit_if_due_before).
+  while (next_output_ns_ <= t) {
+    if (next_output_ns_ > filter_->time_ns()) on_solution_(filter_->coasted_solution(next_output_ns_));
+    next_output_ns_ += interval_ns_;
   }
 }
 
 void Navigator::push(const GnssFix& f) {
   emit_if_due_before(f.t_ns);
+  publish_coasted_up_to(f.t_ns);
   if (initialized_) {
     filter_->push(f);
   } else {
@@ -113,6 +130,7 @@ void Navigator::push(const GnssFix& f) {
 
 void Navigator::push(const HeadingSample& h) {
   emit_if_due_before(h.t_ns);
+  publish_coasted_up_to(h.t_ns);
   if (initialized_) {
     filter_->push(h);
   } else {
@@ -122,11 +140,13 @@ void Navigator::push(const HeadingSample& h) {
 
 void Navigator::push(const SpeedLogSample& s) {
   emit_if_due_before(s.t_ns);
+  publish_coasted_up_to(s.t_ns);
   filter_->push(s);  // before initialisation: counted by the filter as not usable
 }
 
 void Navigator::push(const HeightSample& s) {
   emit_if_due_before(s.t_ns);
+  publish_coasted_up_to(s.t_ns);
   filter_->push(s);
 }
 

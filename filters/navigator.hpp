@@ -8,6 +8,12 @@
 /// the initialisation time; it is emitted when the next sample with a later timestamp arrives (or at finish()),
 /// so it includes the measurements stamped at that same instant. Samples must be pushed in time order
 /// (per source; across sources as merged by time). Deterministic; no shared state between instances.
+///
+/// Without IMU: when an aiding sample (GNSS, heading, speed log, height) is stamped more than
+/// health.imu_missing_publish_s after the filter time (no IMU sample accepted: the IMU is silent, or its
+/// stamps are behind, e.g. after a backward IMU-to-UTC clock step whose samples the filter rejects as going
+/// back), the output instants up to that stamp are published anyway, as NavFilter::coasted_solution (flagged
+/// imu_missing, invalid). The filter is not changed by it; the output instants stay increasing.
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -80,6 +86,10 @@ class Navigator {
  private:
   void initialize(const NavState& x0, const InitialSigmas& sig);
   void emit_if_due_before(TimeNs t);
+  /// The "without IMU" rule above, for an aiding sample stamped t.
+  void publish_coasted_up_to(TimeNs t);
+  /// Advances next_output_ns_ past t (the first output instant after it).
+  void advance_output_past(TimeNs t);
 
   EkfConfig cfg_;
   NavigatorOptions opt_;

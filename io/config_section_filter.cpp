@@ -154,11 +154,14 @@ void filter_keys(Keys& k) {
       filters::GnssInconsistencyPolicy::kReset,
       "steady inconsistency (jump, drift after an outage): reset to GNSS with inflated covariance, or keep coasting",
       SHIPNAV_CFG(filter.ekf.gnss.inconsistency_policy));
-  g.number("reset_max_innovation_rate_floor_mps", kMps, closed(0.0, 100.0), 0.3,
-           "a streak whose innovation changes faster than this is a drag (spoofing suspected), never followed",
+  g.number("reset_max_innovation_rate_floor_mps", kMps, closed(0.0, 100.0), 0.1,
+           "a streak whose innovation changes faster than max(this, factor x its predicted sigma) is a drag "
+           "(spoofing suspected), never followed (2 x the RTK Doppler velocity sigma)",
            SHIPNAV_CFG(filter.ekf.gnss.reset_max_innovation_rate_floor_mps));
-  g.number("reset_innovation_rate_sigma_factor", kNoUnit, closed(0.0, 100.0), 0.0,
-           "adds factor x velocity sigma to that floor", SHIPNAV_CFG(filter.ekf.gnss.reset_innovation_rate_sigma_factor));
+  g.number("reset_innovation_rate_sigma_factor", kNoUnit, closed(0.0, 100.0), 3.0,
+           "factor x the predicted sigma of the innovation rate (INS velocity sigma and differenced fix noise); "
+           "3: false alarm exp(-9) per epoch",
+           SHIPNAV_CFG(filter.ekf.gnss.reset_innovation_rate_sigma_factor));
   g.number("spoof_hold_s", kSec, closed(0.0, 86400.0), 60.0, "after a spoofing classification, GNSS is not fused this long",
            SHIPNAV_CFG(filter.ekf.gnss.spoof_hold_s));
   g.number("reset_sigma_inflation", kNoUnit, closed(1.0, 1000.0), 3.0, "reset position sigma = inflation x fix sigma",
@@ -221,6 +224,12 @@ void filter_keys(Keys& k) {
            SHIPNAV_CFG(filter.ekf.sanity.max_gyro_radps));
   z.number("max_accel_mps2", kMps2, open_closed(0.0, 1e5), 200.0, "a specific force above this is absurd",
            SHIPNAV_CFG(filter.ekf.sanity.max_accel_mps2));
+  z.number("accel_full_scale_mps2", kMps2, closed(0.0, 1e5), 16.0 * 9.80665,
+           "an accelerometer component at 99.5 % of this is clipped: not used, imu_saturated (16 g); 0: off",
+           SHIPNAV_CFG(filter.ekf.sanity.accel_full_scale_mps2));
+  z.number("gyro_full_scale_dps", kDegPerSec, closed(0.0, 1e5), 2000.0,
+           "a gyro component at 99.5 % of this is clipped: not used, imu_saturated; 0: off",
+           SHIPNAV_CFG(filter.ekf.sanity.gyro_full_scale_radps));
   z.number("imu_gap_warn_ms", kMilliSec, open_closed(0.0, 1000.0), 100.0, "an IMU interval longer than this is a gap",
            SHIPNAV_CFG(filter.ekf.sanity.imu_gap_warn_s));
   z.number("imu_gap_fail_s", kSec, closed(1.0, 1e6), 10.0, "longer: IMU failure, the integration restarts",
@@ -249,6 +258,10 @@ void filter_keys(Keys& k) {
            "alert when the speed log (once seen) is silent this long", SHIPNAV_CFG(filter.ekf.health.speed_log_missing_alert_s));
   t.number("pd_check_interval_s", kSec, open_closed(0.0, 3600.0), 1.0, "full Cholesky check of the covariance",
            SHIPNAV_CFG(filter.ekf.health.pd_check_interval_s));
+  t.number("imu_missing_publish_s", kSec, closed(0.0, 3600.0), 1.0,
+           "aiding time ahead of the IMU by more than this: solutions published anyway (extrapolated, imu_missing, "
+           "invalid); 0: off",
+           SHIPNAV_CFG(filter.ekf.health.imu_missing_publish_s));
 
   Keys x = k.sub("mechanization");
   x.boolean("earth_rate", true, "include the Earth rate (attitude, Coriolis)", SHIPNAV_CFG(filter.ekf.strapdown.earth_rate));

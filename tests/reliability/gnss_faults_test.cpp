@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/reliability/fault_fixture.hpp"
@@ -250,14 +252,17 @@ TEST(GnssJump, Held1km) { check_held_jump("2/jump-1km", 1000.0); }
 // (filters/error_state_ekf_impl.hpp, gnss_rejection_streak): the drag makes the position innovation grow at
 // the drag rate, so it leaves the gate within a few epochs; after gnss.reset_min_rejections = 5 rejections
 // spanning gnss.reset_min_duration_s = 5 s the streak is classified by the rate of change of the horizontal
-// innovation over the last 5 s: faster than gnss.reset_max_innovation_rate_floor_mps (0.3 m/s by default) is a
-// drag -> kGnssSpoofSuspected, GNSS not fused for gnss.spoof_hold_s = 60 s and never reset to.
+// innovation over the last 5 s (filters/innovation_rate.hpp): faster than max(floor, factor x sigma_r) is a drag
+// -> kGnssSpoofSuspected, GNSS not fused for gnss.spoof_hold_s = 60 s and never reset to. sigma_r is the
+// predicted 1-sigma of that rate if the fix had only jumped (the INS's horizontal velocity sigma and the fixes'
+// position noise differenced over the span); defaults: floor 0.1 m/s (2 x the RTK Doppler sigma of 0.05 m/s),
+// factor 3 (false-alarm probability exp(-9) = 1.2e-4 per evaluated epoch, the 2-D Rayleigh tail).
 //
 // Detection-time bound: t_detect <= t_exit + reset_min_duration_s + one GNSS epoch (0.2 s), where t_exit, the
 // time the innovation needs to leave the gate, is gate_radius / rate with gate_radius = sqrt(16.27) sqrt(S)
 // ~ 4 * 3 cm = 0.12 m for RTK (the filter is pulled for at most the first epochs). For 1 and 5 m/s this is
-// ~5.4 s; the test asserts <= 10 s (the IMO integrity-warning time). A drag slower than the 0.3 m/s floor
-// cannot be told from a jump by this rule: it is the documented limit, measured below.
+// ~5.4 s, for 0.2 m/s ~6.2 s; the test asserts <= 10 s (the IMO integrity-warning time) as well. A drag slower
+// than the floor (or than 3 sigma_r, e.g. right after an outage) cannot be told from a jump by this rule.
 
 struct DragFigures {
   double t_first_rejection_s = -1.0;
@@ -402,95 +407,143 @@ TEST(GnssSpoofing, DragThatOutlastsTheHoldIsFollowedAfterItWithAnAlert) {
   EXPECT_EQ(r.final_solution.health.counters.spoof_detections, 1u);  // latched once, not again and again
 }
 
-// 0.2 m/s is below the default floor (reset_max_innovation_rate_floor_mps = 0.3 m/s) and the default
-// reset_innovation_rate_sigma_factor is 0, so with the defaults the streak is classified as a jump and the
-// policy resets onto the spoofed track: the engine raises gnss_rejected at once and gnss_reset after ~5 s (an
-// alert within the 10 s integrity time, with ~1 m of spoofed offset), but from then on it follows the spoofer
-// without an alert. This is the documented limit of the default rule, asserted as such (if the defaults change,
-// this test says so). The floor is that high because the rule compares with an absolute rate: an INS that
-// coasted for 60 s has a velocity error of ~0.6 m/s (1/outage-60s), and a streak after such a coast must still
-// be a jump (reset), not a drag. The existing keys already allow a sigma-scaled rule that catches 0.2 m/s:
-// floor 0.1 m/s + factor 3 (3 x the filter's horizontal velocity sigma: ~0.01-0.03 m/s when GNSS-aided, so
-// 0.1 m/s binds; ~0.5 m/s or more after a 60 s coast, so a post-outage drift is still reset). The second half
-// of the test runs that setting on the 0.2 m/s drag and, as a guard, on a held 10 m jump and a 60 s outage,
-// which must still be handled as before (reset / plain recovery, no spoofing alarm).
-TEST(GnssSpoofing, Drag0p2mpsIsResetOntoWithTheDefaultsAndDetectedWithASigmaScaledRule) {
+// 0.2 m/s with the defaults. Before the statistical rule (floor 0.3 m/s, factor 0) this drag was below the
+// floor: classified as a jump, reset onto after 5.4 s and then followed unflagged. Now the floor is 0.1 m/s and
+// the sigma-scaled term is ~3 x 0.01-0.03 m/s while GNSS-aided, so 0.2 m/s is a drag. Guards with the same
+// defaults: a held 10 m jump is still a jump (reset, no spoofing alarm), also when it comes in the port turn
+// (the INS velocity error is largest there) and on a rough sea, and a 60 s outage still recovers without an
+// alarm (after the coast sigma_r is large and the post-outage innovation is fused or reset).
+TEST(GnssSpoofing, Drag0p2mpsIsDetectedWithTheDefaults) {
   const SimulatedVoyage& v = base_voyage();
-  const double drag_s = 600.0 - kFaultS;
+  const EkfConfig cfg = ekf_config_for(v.config);
   {
-    const EkfConfig cfg = ekf_config_for(v.config);
     VoyageRun r;
-    const DragFigures d = run_drag(v, cfg, 0.2, drag_s, &r);
-    report("3/drag-0.2mps-defaults",
-           strf("fixes dragged at 0.2 m/s (consistent Doppler) from t=%.0f s to the end (%.0f s)", kFaultS, drag_s),
-           strf("first gnss_rejected +%.1f s, classified as a jump: gnss_reset +%.1f s, then follows the spoofed "
-                "track (resets %llu, spoof detections %llu; end %s)",
-                d.t_first_rejection_s, d.t_reset_s,
-                static_cast<unsigned long long>(r.final_solution.health.counters.gnss_resets),
-                static_cast<unsigned long long>(r.final_solution.health.counters.spoof_detections),
-                describe(r.final_solution).c_str()),
-           strf("first alert after %.1f s with %.2f m of spoofed offset (max error before it %.3f m); afterwards "
-                "error = spoofed offset, %.1f m at the end, unflagged",
-                d.t_reset_s, d.offset_at_alert_m, d.max_err_before_alert_m, d.worst_unflagged_m));
-    ASSERT_GE(d.t_first_rejection_s, 0.0);
-    EXPECT_LE(d.t_first_rejection_s, 1.0);
-    ASSERT_GE(d.t_reset_s, 0.0);
-    EXPECT_LE(d.t_reset_s, 10.0);  // an integrity alert (gnss_reset) within the 10 s
-    EXPECT_LT(d.offset_at_alert_m, 2.0);
+    const DragFigures d = run_drag(v, cfg, 0.2, kDragS, &r);
+    report("3/drag-0.2mps",
+           strf("fixes dragged at 0.2 m/s (consistent Doppler) from t=%.0f s for %.0f s, then released", kFaultS, kDragS),
+           strf("first gnss_rejected +%.1f s, gnss_spoof_suspected +%.1f s (%s), resets %llu", d.t_first_rejection_s,
+                d.t_spoof_s, describe(r.at(kFaultS + d.t_spoof_s + 1.0).sol).c_str(),
+                static_cast<unsigned long long>(r.final_solution.health.counters.gnss_resets)),
+           strf("detection time %.1f s (spoofed offset then %.2f m), max error before it %.3f m, max error during the "
+                "drag %.2f m (spoofed offset reached %.0f m), max error / sigma_h while coasting %.2f, GNSS-aided at "
+                "the nominal error %.1f s after the release",
+                d.t_spoof_s, d.offset_at_alert_m, d.max_err_before_alert_m, d.max_err_m, 0.2 * kDragS, d.worst_ratio,
+                d.recovery_s));
+    ASSERT_GE(d.t_spoof_s, 0.0) << "the 0.2 m/s drag was not classified as spoofing";
+    // The bound derived above: t_exit (0.12 m / 0.2 m/s + 0.4 s) + 5 s + one epoch.
+    EXPECT_LE(d.t_spoof_s, 0.12 / 0.2 + 0.4 + cfg.gnss.reset_min_duration_s + 0.4);
+    EXPECT_LE(d.t_spoof_s, 10.0);
+    EXPECT_EQ(r.final_solution.health.counters.gnss_resets, 0u);  // never reset onto the spoofed track
+    EXPECT_EQ(r.final_solution.health.counters.spoof_detections, 1u);
     EXPECT_LT(d.max_err_before_alert_m, 0.1);
-    // The documented limit: no spoofing classification, the drag is followed after the reset.
-    EXPECT_EQ(r.final_solution.health.counters.spoof_detections, 0u);
-    EXPECT_NEAR(d.worst_unflagged_m, 0.2 * drag_s, 2.0);
-  }
-  EkfConfig tuned = ekf_config_for(v.config);
-  tuned.gnss.reset_max_innovation_rate_floor_mps = 0.1;
-  tuned.gnss.reset_innovation_rate_sigma_factor = 3.0;
-  {
-    VoyageRun r;
-    const DragFigures d = run_drag(v, tuned, 0.2, kDragS, &r);
-    report("3/drag-0.2mps-floor0.1-factor3",
-           strf("fixes dragged at 0.2 m/s from t=%.0f s for %.0f s, then released; gnss.reset_max_innovation_rate_"
-                "floor_mps=0.1, reset_innovation_rate_sigma_factor=3",
-                kFaultS, kDragS),
-           strf("first gnss_rejected +%.1f s, gnss_spoof_suspected +%.1f s, resets %llu", d.t_first_rejection_s,
-                d.t_spoof_s, static_cast<unsigned long long>(r.final_solution.health.counters.gnss_resets)),
-           strf("detection time %.1f s (spoofed offset then %.2f m), max error during the drag %.2f m, max error / "
-                "sigma_h %.2f, GNSS-aided at the nominal error %.1f s after the release",
-                d.t_spoof_s, d.offset_at_alert_m, d.max_err_m, d.worst_ratio, d.recovery_s));
-    ASSERT_GE(d.t_spoof_s, 0.0);
-    // Same bound as above: t_exit (0.12 m / 0.2 m/s + 0.4 s) + 5 s + one epoch.
-    EXPECT_LE(d.t_spoof_s, 0.12 / 0.2 + 0.4 + tuned.gnss.reset_min_duration_s + 0.4);
-    EXPECT_EQ(r.final_solution.health.counters.gnss_resets, 0u);
     EXPECT_LT(d.worst_ratio, 4.0);
-    EXPECT_GE(d.recovery_s, 0.0);
+    // The coasting error over the hold (60 s of this IMU: ~10 m, as for 1 and 5 m/s), the same bound as there;
+    // here it is about the spoofed offset itself (10 m), but flagged and inside its sigma (worst_ratio).
+    EXPECT_LT(d.max_err_m, 0.5 * 0.2 * kDragS + 10.0);
+    ASSERT_GE(d.recovery_s, 0.0);
   }
   {
-    // Guards for the tuned rule: a held 10 m jump is still a jump (reset), a 60 s outage still recovers.
-    SimulatedVoyage j = v;
-    for (GnssFix& f : j.gnss) {
-      if (rel_s(j, f.t_ns) >= kFaultS) displace(f, Vector3d(6.0, 8.0, 0.0));
+    // The drag that never stops: held out for the hold; afterwards the INS (60 s of coasting) is no referee and
+    // GNSS is re-admitted (through the gate or by a reset), as for 1 m/s (DragThatOutlastsTheHold...): the
+    // documented limit of any drag that outlasts spoof_hold_s.
+    VoyageRun r;
+    const DragFigures d = run_drag(v, cfg, 0.2, 600.0 - kFaultS, &r);
+    report("3/drag-0.2mps-persistent", strf("fixes dragged at 0.2 m/s from t=%.0f s to the end", kFaultS),
+           strf("gnss_spoof_suspected +%.1f s, first reset +%.1f s (-1: none); resets %llu, spoof detections %llu",
+                d.t_spoof_s, d.t_reset_s, static_cast<unsigned long long>(r.final_solution.health.counters.gnss_resets),
+                static_cast<unsigned long long>(r.final_solution.health.counters.spoof_detections)),
+           strf("max error / sigma_h while coasting %.2f; max error of an unflagged GNSS-aided solution %.1f m "
+                "(spoofed offset at the end %.0f m)",
+                d.worst_ratio, d.worst_unflagged_m, 0.2 * (600.0 - kFaultS)));
+    ASSERT_GE(d.t_spoof_s, 0.0);
+    EXPECT_LE(d.t_spoof_s, 10.0);
+    if (d.t_reset_s >= 0.0) {  // never reset onto the drag during the hold
+      EXPECT_GE(d.t_reset_s, d.t_spoof_s + cfg.gnss.spoof_hold_s - 0.3);
     }
-    const VoyageRun rj = run_voyage(j, tuned);
-    SimulatedVoyage o = v;
-    o.gnss.erase(std::remove_if(o.gnss.begin(), o.gnss.end(),
-                                [&](const GnssFix& f) {
-                                  const double t = rel_s(o, f.t_ns);
-                                  return t >= kFaultS && t < kFaultS + 60.0;
-                                }),
-                 o.gnss.end());
-    const VoyageRun ro = run_voyage(o, tuned);
-    report("3/drag-0.2mps-floor0.1-factor3-guards", "held 10 m jump; 60 s outage (same tuned rule)",
-           strf("jump: resets %llu, spoof detections %llu; outage: resets %llu, spoof detections %llu",
-                static_cast<unsigned long long>(rj.final_solution.health.counters.gnss_resets),
-                static_cast<unsigned long long>(rj.final_solution.health.counters.spoof_detections),
-                static_cast<unsigned long long>(ro.final_solution.health.counters.gnss_resets),
-                static_cast<unsigned long long>(ro.final_solution.health.counters.spoof_detections)),
-           strf("horizontal error 30 s after the outage %.3f m", ro.at(kFaultS + 90.0).h_err_m()));
-    EXPECT_EQ(rj.final_solution.health.counters.gnss_resets, 1u);
-    EXPECT_EQ(rj.final_solution.health.counters.spoof_detections, 0u);
-    EXPECT_EQ(ro.final_solution.health.counters.spoof_detections, 0u);
-    EXPECT_LT(ro.at(kFaultS + 90.0).h_err_m(), 0.1);
+    EXPECT_LT(d.worst_ratio, 4.0);
+    EXPECT_EQ(r.final_solution.health.counters.spoof_detections, 1u);
   }
+}
+
+/// A held 10 m jump at t0_s on v: still a jump for the default rule (one reset, no spoofing alarm).
+void check_held_jump_is_not_spoofing(const char* id, const SimulatedVoyage& base, double t0_s) {
+  SimulatedVoyage j = base;
+  for (GnssFix& f : j.gnss) {
+    if (rel_s(j, f.t_ns) >= t0_s) displace(f, Vector3d(6.0, 8.0, 0.0));
+  }
+  const VoyageRun r = run_voyage(j, ekf_config_for(j.config));
+  ASSERT_TRUE(r.all_finite()) << id;
+  bool spoof_seen = false;
+  for (const Epoch& e : r.epochs) spoof_seen = spoof_seen || (e.sol.alerts & alert::kGnssSpoofSuspected);
+  const filters::FilterCounters& c = r.final_solution.health.counters;
+  report(id, strf("every fix from t=%.0f s displaced 10 m (held jump)", t0_s),
+         strf("resets %llu, spoof detections %llu, gnss_spoof_suspected seen: %s; end %s",
+              static_cast<unsigned long long>(c.gnss_resets), static_cast<unsigned long long>(c.spoof_detections),
+              spoof_seen ? "yes" : "no", describe(r.final_solution).c_str()),
+         strf("max horizontal error from 30 s after the jump %.3f m (against the displaced fixes: offset 10 m)",
+              r.max_h_err(t0_s + 30.0, 1e9)));
+  EXPECT_EQ(c.gnss_resets, 1u) << id;
+  EXPECT_EQ(c.spoof_detections, 0u) << id;
+  EXPECT_FALSE(spoof_seen) << id;
+}
+
+/// A voyage with a rough sea: roll 15 deg, pitch 5 deg, yaw 2 deg, heave 2 m (the defaults: 3 / 1 / 0.5 deg,
+/// 0.5 m), wave periods 5-15 s.
+const SimulatedVoyage& rough_voyage() {
+  static const SimulatedVoyage v = [] {
+    SimulatorConfig sc = voyage_config(600.0, 50.0, 7);
+    sc.sea.components = 4;
+    sc.sea.roll_amplitude_rad = 15.0 * kD;
+    sc.sea.pitch_amplitude_rad = 5.0 * kD;
+    sc.sea.yaw_amplitude_rad = 2.0 * kD;
+    sc.sea.heave_amplitude_m = 2.0;
+    return simulate_voyage(sc);
+  }();
+  return v;
+}
+
+TEST(GnssSpoofing, HeldJumpInTheTurnAndOnARoughSeaIsNoSpoofingAlarm) {
+  check_held_jump_is_not_spoofing("3/guard-jump-10m", base_voyage(), kFaultS);
+  check_held_jump_is_not_spoofing("3/guard-jump-10m-in-turn", base_voyage(), 470.0);
+  check_held_jump_is_not_spoofing("3/guard-jump-10m-rough-sea", rough_voyage(), kFaultS);
+}
+
+TEST(GnssSpoofing, NoFalseSpoofingAlarmOnCleanVoyages) {
+  // Clean voyages with the default rule: the base voyage (its port turn of 65 deg), the rough sea, three more
+  // seeds, and a 60 s outage on the base voyage: never a gnss_spoof_suspected, never a reset.
+  std::vector<std::pair<std::string, SimulatedVoyage>> cases;
+  cases.emplace_back("base", base_voyage());
+  cases.emplace_back("rough-sea", rough_voyage());
+  for (std::uint64_t seed : {11u, 12u, 13u}) cases.emplace_back(strf("seed-%llu", static_cast<unsigned long long>(seed)),
+                                                                 simulate_voyage(voyage_config(600.0, 50.0, seed)));
+  SimulatedVoyage o = base_voyage();
+  o.gnss.erase(std::remove_if(o.gnss.begin(), o.gnss.end(),
+                              [&](const GnssFix& f) {
+                                const double t = rel_s(o, f.t_ns);
+                                return t >= kFaultS && t < kFaultS + 60.0;
+                              }),
+               o.gnss.end());
+  cases.emplace_back("outage-60s", o);
+  std::string summary;
+  for (const auto& [name, v] : cases) {
+    const VoyageRun r = run_voyage(v, ekf_config_for(v.config));
+    ASSERT_TRUE(r.all_finite()) << name;
+    bool spoof_seen = false;
+    for (const Epoch& e : r.epochs) spoof_seen = spoof_seen || (e.sol.alerts & alert::kGnssSpoofSuspected);
+    const filters::HealthReport& h = r.final_solution.health;
+    summary += strf("%s%s: gate rejections %llu, resets %llu, spoof %llu", summary.empty() ? "" : "; ", name.c_str(),
+                    static_cast<unsigned long long>(h.gnss_position.rejected_gate),
+                    static_cast<unsigned long long>(h.counters.gnss_resets),
+                    static_cast<unsigned long long>(h.counters.spoof_detections));
+    EXPECT_FALSE(spoof_seen) << name;
+    EXPECT_EQ(h.counters.spoof_detections, 0u) << name;
+    if (name != "outage-60s") {  // the outage may end in a reset
+      EXPECT_EQ(h.counters.gnss_resets, 0u) << name;
+    }
+    EXPECT_EQ(r.final_solution.mode, FilterMode::kGnssAided) << name;
+  }
+  report("3/no-false-alarm", "clean 600 s voyages: base (65 deg port turn), rough sea, seeds 11-13; 60 s outage",
+         "default jump-or-drag rule, never gnss_spoof_suspected", summary);
 }
 
 }  // namespace

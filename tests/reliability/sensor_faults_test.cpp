@@ -298,8 +298,10 @@ struct SaturationCase {
   double value;     ///< the clipped reading [rad/s or m/s^2]
   double dur_s;
   const char* what;
-  double max_accel_mps2 = 0.0;  ///< > 0: sanity.max_accel_mps2 set to this (at the IMU's full scale)
+  bool detector_on = true;      ///< false: sanity.accel_full_scale_mps2 = gyro_full_scale_radps = 0 (before the fix)
   double max_recovery_s = 10.0;
+  double max_err_m = -1.0;      ///< > 0: bound on the max horizontal error in the 60 s after
+  bool by_range = false;        ///< the value is beyond the absurdity limit (sanity.max_*): rejected_range instead
 };
 
 void check_saturation(const SaturationCase& c) {
@@ -314,7 +316,10 @@ void check_saturation(const SaturationCase& c) {
   }
   ASSERT_GT(n, 0);
   EkfConfig cfg = ekf_config_for(v.config);
-  if (c.max_accel_mps2 > 0.0) cfg.sanity.max_accel_mps2 = c.max_accel_mps2;
+  if (!c.detector_on) {
+    cfg.sanity.accel_full_scale_mps2 = 0.0;
+    cfg.sanity.gyro_full_scale_radps = 0.0;
+  }
   const VoyageRun r = run_voyage(v, cfg);
   ASSERT_TRUE(r.all_finite()) << c.id;
   const double nominal_m = r.max_h_err(kFaultS - 100.0, kFaultS);
@@ -326,38 +331,68 @@ void check_saturation(const SaturationCase& c) {
       break;
     }
   }
+  double t_flag = -1.0;
+  for (const Epoch& e : r.epochs) {
+    if (e.t_s >= kFaultS - 1e-6 && (e.sol.alerts & alert::kImuSaturated)) {
+      t_flag = e.t_s - kFaultS;
+      break;
+    }
+  }
+  const double max_err_m = r.max_h_err(kFaultS, kFaultS + 60.0);
   const filters::FilterCounters& k = r.final_solution.health.counters;
   const filters::ImuStatus& imu = r.final_solution.health.imu;
   report(c.id, strf("%s: %d samples (%.1f s) with %s axis %d clipped at %.1f %s%s", c.what, n, c.dur_s,
                     c.gyro ? "gyro" : "accel", c.axis, c.value, c.gyro ? "rad/s" : "m/s^2",
-                    c.max_accel_mps2 > 0.0 ? strf(", sanity.max_accel_mps2=%.1f", c.max_accel_mps2).c_str() : ""),
-         strf("%s; imu rejected_range %llu, gnss resets %llu, spoof detections %llu",
-              describe(r.at(kFaultS + c.dur_s + 1.0).sol).c_str(), static_cast<unsigned long long>(imu.rejected_range),
-              static_cast<unsigned long long>(k.gnss_resets), static_cast<unsigned long long>(k.spoof_detections)),
-         strf("max horizontal error in the 60 s after %.3f m, back to GNSS-aided at the nominal error in %.1f s",
-              r.max_h_err(kFaultS, kFaultS + 60.0), recovery_s));
+                    c.detector_on ? "" : ", saturation detector off (full scale 0)"),
+         strf("%s; imu rejected_saturated %llu, rejected_range %llu, imu_saturated raised +%.2f s, gnss resets %llu, "
+              "spoof detections %llu",
+              describe(r.at(kFaultS + c.dur_s + 0.1).sol).c_str(), static_cast<unsigned long long>(imu.rejected_saturated),
+              static_cast<unsigned long long>(imu.rejected_range), t_flag, static_cast<unsigned long long>(k.gnss_resets),
+              static_cast<unsigned long long>(k.spoof_detections)),
+         strf("max horizontal error in the 60 s after %.3f m (nominal %.3f m), back to GNSS-aided at the nominal "
+              "error in %.1f s",
+              max_err_m, nominal_m, recovery_s));
+  if (c.by_range) {
+    EXPECT_EQ(imu.rejected_range, static_cast<std::uint64_t>(n)) << c.id;
+    EXPECT_TRUE(r.at(kFaultS + c.dur_s + 0.1).sol.alerts & alert::kImuRejected) << c.id;
+  } else if (c.detector_on) {
+    EXPECT_EQ(imu.rejected_saturated, static_cast<std::uint64_t>(n)) << c.id;  // every clipped sample, not fused
+    ASSERT_GE(t_flag, 0.0) << c.id;
+    EXPECT_LE(t_flag, 0.1 + 1e-6) << c.id;  // at the next output instant
+    EXPECT_TRUE(r.at(kFaultS + c.dur_s + 0.1).sol.alerts & alert::kImuSaturated) << c.id;  // event held
+    EXPECT_EQ(k.spoof_detections, 0u) << c.id;
+    EXPECT_EQ(k.gnss_resets, 0u) << c.id;
+  } else {
+    EXPECT_EQ(imu.rejected_saturated, 0u) << c.id;
+  }
+  if (c.max_err_m > 0.0) {
+    EXPECT_LT(max_err_m, c.max_err_m) << c.id;
+  }
   ASSERT_GE(recovery_s, 0.0) << c.id;
   EXPECT_LE(recovery_s, c.max_recovery_s) << c.id;
   EXPECT_EQ(k.pending_overflow, 0u) << c.id;
   EXPECT_EQ(r.final_solution.mode, FilterMode::kGnssAided) << c.id;
 }
 
-// A MEMS IMU's full scale is typically +-2000 deg/s and +-16 g (PERF-RELIABILITY F8). The gyro value is above
-// sanity.max_gyro_radps (10 rad/s) and is dropped; 16 g (157 m/s^2) is below the default sanity.max_accel_mps2
-// (200 m/s^2), so a clipped accelerometer is integrated: 0.1 s at 16 g is a 15 m/s velocity error that P does
-// not contain. The engine has no clipping detector: it sees GNSS run away at 15 m/s, classifies that as a
-// drag (gnss_spoof_suspected: the wrong culprit), coasts through spoof_hold_s (60 s), and is brought back by
-// the reset after the hold (NOTE(ekf) in fuse_gnss_now). Setting sanity.max_accel_mps2 just below the IMU's
-// full scale turns the clipped samples into rejected ones (imu_rejected, a 0.1 s gap): no effect at all.
+// A MEMS IMU's full scale is typically +-2000 deg/s and +-16 g (PERF-RELIABILITY F8), the defaults of
+// sanity.gyro_full_scale_dps / accel_full_scale_mps2 (filters/imu_saturation.hpp: a component at >= 99.5 % of
+// it, and within the absurdity limits sanity.max_gyro_dps / max_accel_mps2, is clipped). A clipped sample is not integrated: the 0.1 s of clipping is bridged like a 0.12 s IMU gap
+// (5/imu-gap-0.1s: <= 0.03 m), flagged imu_saturated. Before the detector, 16 g (157 m/s^2, below the
+// 200 m/s^2 absurdity limit) was integrated: 0.1 s at 16 g is a 15 m/s velocity error that P does not contain;
+// the engine saw GNSS run away at 15 m/s, classified it as a drag (gnss_spoof_suspected: the wrong culprit),
+// coasted through spoof_hold_s (60 s) to an error of ~900 m and was brought back by the reset after the hold.
+// The detector-off case keeps that measured, so a broken detector shows.
 TEST(ImuFaults, GyroClippedAt2000DegPerSecondIsRejectedAsOutOfRange) {
-  check_saturation({"5/imu-clip-gyro-2000dps", true, 2, 2000.0 * kD, 0.1, "shock", 0.0, 1.0});
+  // 2000 deg/s is beyond the default absurdity limit sanity.max_gyro_dps = 500 deg/s, which comes first.
+  check_saturation({"5/imu-clip-gyro-2000dps", true, 2, 2000.0 * kD, 0.1, "shock", true, 1.0, 0.1, true});
 }
-TEST(ImuFaults, AccelClippedAt16gWithTheDefaultSanityLimitIsRecoveredAfterTheSpoofHold) {
+TEST(ImuFaults, AccelClippedAt16gIsFlaggedSaturatedAndNotUsed) {
+  check_saturation({"5/imu-clip-accel-16g", false, 0, 16.0 * 9.80665, 0.1, "shock", true, 1.0, 0.1});
+}
+TEST(ImuFaults, AccelClippedAt16gWithoutTheDetectorRunsAway) {
   // Bound: detection (~5 s) + spoof_hold_s (60 s) + reset and re-convergence (~5 s) + 10 s margin.
-  check_saturation({"5/imu-clip-accel-16g-default", false, 0, 16.0 * 9.80665, 0.1, "shock", 0.0, 80.0});
-}
-TEST(ImuFaults, AccelClippedAt16gWithTheSanityLimitAtFullScaleIsDropped) {
-  check_saturation({"5/imu-clip-accel-16g-limit", false, 0, 16.0 * 9.80665, 0.1, "shock", 15.9 * 9.80665, 1.0});
+  const SaturationCase c{"5/imu-clip-accel-16g-detector-off", false, 0, 16.0 * 9.80665, 0.1, "shock", false, 80.0};
+  check_saturation(c);
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -451,7 +486,9 @@ void check_clock_step(const char* id, double delta_s, bool live) {
   // Flags raised from the step on, and whether any solution was published unflagged while wrong.
   std::uint32_t flags = 0;
   double worst_unflagged_m = 0.0, worst_ratio = 0.0, max_err_m = 0.0, silent_s = 0.0, prev_t = kStep;
-  const std::uint32_t kImuFlags = alert::kImuGap | alert::kImuFailure | alert::kImuRejected;
+  int n_coasted = 0;
+  double max_coasted_err_m = 0.0;
+  const std::uint32_t kImuFlags = alert::kImuGap | alert::kImuFailure | alert::kImuRejected | alert::kImuMissing;
   const std::uint32_t kAnyFlag = kImuFlags | alert::kGnssMissing | alert::kGnssRejected | alert::kGnssInconsistent |
                                  alert::kGnssReset | alert::kGnssSpoofSuspected | alert::kHeadingRejected |
                                  alert::kHeadingMissing | alert::kMeasurementRejected;
@@ -460,6 +497,11 @@ void check_clock_step(const char* id, double delta_s, bool live) {
     if (e.t_s < kStep) continue;
     silent_s = std::max(silent_s, e.t_s - prev_t);
     prev_t = e.t_s;
+    if (e.sol.alerts & alert::kImuMissing) {
+      ++n_coasted;
+      max_coasted_err_m = std::max(max_coasted_err_m, e.h_err_m());
+      EXPECT_FALSE(e.sol.valid) << id << " t " << e.t_s;  // an extrapolation without IMU is never "valid"
+    }
     if (e.t_s > kFix + 60.0) continue;
     flags |= e.sol.alerts;
     max_err_m = std::max(max_err_m, e.h_err_m());
@@ -489,9 +531,9 @@ void check_clock_step(const char* id, double delta_s, bool live) {
               static_cast<unsigned long long>(hr.counters.gnss_resets),
               static_cast<unsigned long long>(hr.counters.spoof_detections), bounded_counters(r.final_solution).c_str()),
          strf("max horizontal error until 60 s after the re-fit %.2f m (max error / sigma_h %.2f, max while unflagged "
-              "%.3f m), longest gap between published solutions %.1f s, back to GNSS-aided at the nominal error "
-              "%.1f s after the re-fit",
-              max_err_m, worst_ratio, worst_unflagged_m, silent_s, recovery_s));
+              "%.3f m), longest gap between published solution stamps %.1f s (%d published without IMU, flagged "
+              "imu_missing, max error %.2f m), back to GNSS-aided at the nominal error %.1f s after the re-fit",
+              max_err_m, worst_ratio, worst_unflagged_m, silent_s, n_coasted, max_coasted_err_m, recovery_s));
   EXPECT_TRUE(monotone) << id;
   EXPECT_TRUE(flags & kImuFlags) << id;
   EXPECT_LT(worst_unflagged_m, 0.25) << id;  // never a wrong solution without a flag
@@ -499,6 +541,16 @@ void check_clock_step(const char* id, double delta_s, bool live) {
   ASSERT_GE(recovery_s, 0.0) << id;
   EXPECT_LE(recovery_s, 2.0 * std::fabs(delta_s) + 30.0) << id;
   EXPECT_EQ(r.final_solution.mode, FilterMode::kGnssAided) << id;
+  // Published-solution gap bound. Backward step: the IMU samples are stamped behind the filter (rejected as
+  // going back) until the re-fit, and from health.imu_missing_publish_s (1 s) on every output instant is
+  // published without IMU: <= 1 s + one output period (0.1 s) + one aiding interval (0.1 s). Before that rule
+  // the -30 s step left 20 s (until the re-fit) without any solution. Forward step: the solution stamps jump
+  // with the IMU clock (by delta; solutions keep coming in real time), so the bound is delta + 0.2 s.
+  const double gap_bound_s = delta_s < 0.0 ? cfg.health.imu_missing_publish_s + 0.2 + 1e-6 : delta_s + 0.2 + 1e-6;
+  EXPECT_LE(silent_s, gap_bound_s) << id;
+  if (delta_s <= -cfg.health.imu_missing_publish_s) {
+    EXPECT_GT(n_coasted, 0) << id;
+  }
 }
 
 TEST(ClockStep, Plus500msLive) { check_clock_step("6/clock-step+0.5s-live", 0.5, true); }
