@@ -165,8 +165,8 @@ filter:
     reset_min_rejections: 5                 # consecutive position rejections before a streak counts; range [1, 100000]
     reset_min_duration_s: 5                 # [s] ... spanning at least this long; range (0, 3600]
     inconsistency_policy: reset             # steady inconsistency (jump, drift after an outage): reset to GNSS with inflated covariance, or keep coasting; one of reset, coast
-    reset_max_innovation_rate_floor_mps: 0.3 # [m/s] a streak whose innovation changes faster than this is a drag (spoofing suspected), never followed; range [0, 100]
-    reset_innovation_rate_sigma_factor: 0   # adds factor x velocity sigma to that floor; range [0, 100]
+    reset_max_innovation_rate_floor_mps: 0.1 # [m/s] a streak whose innovation changes faster than max(this, factor x its predicted sigma) is a drag (spoofing suspected), never followed (2 x the RTK Doppler velocity sigma); range [0, 100]
+    reset_innovation_rate_sigma_factor: 3   # factor x the predicted sigma of the innovation rate (INS velocity sigma and differenced fix noise); 3: false alarm exp(-9) per epoch; range [0, 100]
     spoof_hold_s: 60                        # [s] after a spoofing classification, GNSS is not fused this long; range [0, 86400]
     reset_sigma_inflation: 3                # reset position sigma = inflation x fix sigma; range [1, 1000]
     reset_velocity_sigma_mps: 0.5           # [m/s] velocity sigma after a reset without GNSS velocity; range (0, 100]
@@ -203,6 +203,8 @@ filter:
   sanity:
     max_gyro_dps: 500                       # [deg/s] an IMU rate above this is absurd (rejected); range (0, 100000]
     max_accel_mps2: 200                     # [m/s^2] a specific force above this is absurd; range (0, 100000]
+    accel_full_scale_mps2: 156.9064         # [m/s^2] an accelerometer component at 99.5 % of this is clipped: not used, imu_saturated (16 g); 0: off; range [0, 100000]
+    gyro_full_scale_dps: 2000               # [deg/s] a gyro component at 99.5 % of this is clipped: not used, imu_saturated; 0: off; range [0, 100000]
     imu_gap_warn_ms: 100                    # [ms] an IMU interval longer than this is a gap; range (0, 1000]
     imu_gap_fail_s: 10                      # [s] longer: IMU failure, the integration restarts; range [1, 1000000]
     max_speed_mps: 51.4                     # [m/s] GNSS / log speeds above this are absurd; range (0, 1000]
@@ -217,6 +219,7 @@ filter:
     heading_missing_alert_s: 3              # [s] alert when no heading arrived for this long; range (0, 86400]
     speed_log_missing_alert_s: 10           # [s] alert when the speed log (once seen) is silent this long; range (0, 86400]
     pd_check_interval_s: 1                  # [s] full Cholesky check of the covariance; range (0, 3600]
+    imu_missing_publish_s: 1                # [s] aiding time ahead of the IMU by more than this: solutions published anyway (extrapolated, imu_missing, invalid); 0: off; range [0, 3600]
   # strapdown mechanization switches
   mechanization:
     earth_rate: true                        # include the Earth rate (attitude, Coriolis)

@@ -123,10 +123,12 @@ struct GnssAidConfig {
   /// NOTE(ekf): defaults (derivation in filters/innovation_rate.hpp): factor 3 is a false-alarm probability of
   /// exp(-9) = 1.2e-4 per evaluated epoch for a 2-D Gaussian r (Rayleigh tail); the floor of 0.1 m/s is twice
   /// the RTK Doppler velocity sigma (sigma_velocity_mps = 0.05 m/s), the accuracy the aided INS velocity was
-  /// calibrated to: an INS whose P claims better is not believed better than that. GNSS-aided, sigma_r is
-  /// 0.01-0.03 m/s, so the floor binds and a 0.2 m/s drag is detected; after a coast sigma_r is large (0.5 m/s
-  /// after 60 s with this IMU), so a post-outage drift is still reset, at the price that a drag slower than
-  /// 3 sigma_r right after a coast is not detected (the INS cannot referee it then).
+  /// calibrated to: an INS whose P claims better is not believed better than that. GNSS-aided, the horizontal
+  /// velocity sigma is 0.006 m/s on the test voyage (sigma_r ~0.01 m/s with the 2 cm fixes differenced over
+  /// 5 s), so the floor binds and a 0.2 m/s drag is detected (tests/reliability 3/drag-0.2mps: 5.4 s);
+  /// after a coast sigma_r is large (it grows with the velocity sigma of the coasting INS), so a post-outage
+  /// drift is still reset, at the price that a drag slower than 3 sigma_r right after a coast is not detected
+  /// (the INS cannot referee it then).
   double reset_max_innovation_rate_floor_mps = 0.1;
   double reset_innovation_rate_sigma_factor = 3.0;
   /// After a spoofing classification GNSS is not fused (and never reset to) for this long: the filter coasts

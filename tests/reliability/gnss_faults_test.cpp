@@ -138,8 +138,9 @@ TEST(GnssOutage, SixtyMinutesWithSpeedLog) {
 // Gate: chi-square on the 3-D position innovation at gnss.gate_probability_pos = 0.999 (threshold 16.27, i.e.
 // ~4 sigma of S; with RTK sigmas of 2 / 5 cm S is a few cm, so even 10 m is > 100 sigma). Held: after
 // gnss.reset_min_rejections = 5 rejections over gnss.reset_min_duration_s = 5 s the streak is "GNSS
-// inconsistent"; a steady innovation (rate <= reset_max_innovation_rate_floor_mps = 0.3 m/s) is a jump, and the
-// default policy (kReset) resets to GNSS with the alert (PERF-RELIABILITY F2: alert within 10 s).
+// inconsistent"; a steady innovation (rate <= max(reset_max_innovation_rate_floor_mps = 0.1 m/s, 3 sigma_r),
+// filters/innovation_rate.hpp) is a jump, and the default policy (kReset) resets to GNSS with the alert
+// (PERF-RELIABILITY F2: alert within 10 s).
 
 void check_single_jump(const char* id, double jump_m) {
   SimulatedVoyage v = base_voyage();
@@ -409,7 +410,8 @@ TEST(GnssSpoofing, DragThatOutlastsTheHoldIsFollowedAfterItWithAnAlert) {
 
 // 0.2 m/s with the defaults. Before the statistical rule (floor 0.3 m/s, factor 0) this drag was below the
 // floor: classified as a jump, reset onto after 5.4 s and then followed unflagged. Now the floor is 0.1 m/s and
-// the sigma-scaled term is ~3 x 0.01-0.03 m/s while GNSS-aided, so 0.2 m/s is a drag. Guards with the same
+// the sigma-scaled term is ~3 x 0.01 m/s while GNSS-aided (horizontal velocity sigma 0.006 m/s, printed), so
+// 0.2 m/s is a drag. Guards with the same
 // defaults: a held 10 m jump is still a jump (reset, no spoofing alarm), also when it comes in the port turn
 // (the INS velocity error is largest there) and on a rough sea, and a 60 s outage still recovers without an
 // alarm (after the coast sigma_r is large and the post-outage innovation is fused or reset).
@@ -426,9 +428,9 @@ TEST(GnssSpoofing, Drag0p2mpsIsDetectedWithTheDefaults) {
                 static_cast<unsigned long long>(r.final_solution.health.counters.gnss_resets)),
            strf("detection time %.1f s (spoofed offset then %.2f m), max error before it %.3f m, max error during the "
                 "drag %.2f m (spoofed offset reached %.0f m), max error / sigma_h while coasting %.2f, GNSS-aided at "
-                "the nominal error %.1f s after the release",
+                "the nominal error %.1f s after the release; horizontal velocity sigma before the drag %.4f m/s",
                 d.t_spoof_s, d.offset_at_alert_m, d.max_err_before_alert_m, d.max_err_m, 0.2 * kDragS, d.worst_ratio,
-                d.recovery_s));
+                d.recovery_s, r.at(kFaultS - 0.2).sol.sigma_vel_ned_mps.head<2>().norm()));
     ASSERT_GE(d.t_spoof_s, 0.0) << "the 0.2 m/s drag was not classified as spoofing";
     // The bound derived above: t_exit (0.12 m / 0.2 m/s + 0.4 s) + 5 s + one epoch.
     EXPECT_LE(d.t_spoof_s, 0.12 / 0.2 + 0.4 + cfg.gnss.reset_min_duration_s + 0.4);
