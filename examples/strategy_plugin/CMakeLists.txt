@@ -17,7 +17,9 @@ add_library(shipnav_plugin_no_entry MODULE no_entry_point.cpp)
 target_link_libraries(shipnav_plugin_no_entry PRIVATE shipnav_warnings shipnav_sanitizers)
 set_target_properties(shipnav_plugin_no_entry PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
 
-set(_loader_test test_plugins_plugin_loader_test)
+# The loader test is tests/plugins/plugin_loader_test.cpp in the executable test_plugins (one per test folder;
+# the other files of the folder get the definitions as well and do not use them).
+set(_loader_test test_plugins)
 if(TARGET ${_loader_test})
   target_compile_definitions(${_loader_test} PRIVATE
     SHIPNAV_EXAMPLE_PLUGIN="$<TARGET_FILE:shipnav_plugin_trimmed_mean>"

@@ -1,7 +1,7 @@
 // Replay regression: the committed voyage tests/data/replay (120 s, under 1 MB) through shipnav::Engine, with the
 // initialization inline (deterministic), against the committed golden CSV. A change in the numerics shows up
 // here as a diff to review; when it is intended, regenerate the golden file and commit it with the change:
-//   SHIPNAV_UPDATE_GOLDEN=1 build/tests/test_app_replay_regression_test
+//   SHIPNAV_UPDATE_GOLDEN=1 build/tests/test_app --gtest_filter='ReplayRegression.*'
 #include <gtest/gtest.h>
 
 #include <cmath>
