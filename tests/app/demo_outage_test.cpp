@@ -17,17 +17,14 @@ namespace {
 constexpr double kD = M_PI / 180.0;
 
 // The default demo: 30 min with GNSS (the initialization window), a 60-min outage, seed 1, the paper's IMU,
-// butterworth + xy_ceres. Computed once for the checks below.
-const OutageDemoResult& default_demo() {
-  static const OutageDemoResult r = [] {
-    const io::Config cfg = io::load_config_string("", "test", {});
-    return run_outage_demo(cfg, OutageDemoSettings{});
-  }();
-  return r;
+// butterworth + xy_ceres. Computed once, in the one test below: ctest runs every test in its own process
+// (gtest_discover_tests), so four tests meant four runs of the same demo (about 15 s each in Release).
+OutageDemoResult run_default_demo() {
+  const io::Config cfg = io::load_config_string("", "test", {});
+  return run_outage_demo(cfg, OutageDemoSettings{});
 }
 
-TEST(DemoOutage, EveryCaseAlignsAndTheAidedPartIsCentimetreLevel) {
-  const OutageDemoResult& r = default_demo();
+void check_EveryCaseAlignsAndTheAidedPartIsCentimetreLevel(const OutageDemoResult& r) {
   ASSERT_EQ(r.cases.size(), 6u);
   ASSERT_TRUE(r.init.has_value());
   EXPECT_EQ(r.init->strategy, "butterworth");
@@ -42,10 +39,9 @@ TEST(DemoOutage, EveryCaseAlignsAndTheAidedPartIsCentimetreLevel) {
   }
 }
 
-TEST(DemoOutage, TheInitializationCaseStartsTheOutageWithTheInitializationsBiases) {
+void check_TheInitializationCaseStartsTheOutageWithTheInitializationsBiases(const OutageDemoResult& r) {
   // The re-seed at the end of the window carries the estimator's accuracy into the filter: gyro x / y within the
   // issue-4 bound (2.5e-3 deg/s), z within 1e-4 deg/s, accel z within 2e-4 m/s^2 of the realised mean.
-  const OutageDemoResult& r = default_demo();
   const OutageCase* c = r.find(BiasStart::kInitialization, false);
   ASSERT_NE(c, nullptr);
   const init::Vector6d& e = c->bias_error_at_outage;
@@ -63,8 +59,7 @@ TEST(DemoOutage, TheInitializationCaseStartsTheOutageWithTheInitializationsBiase
   EXPECT_GT(std::abs(z->bias_error_at_outage[1]), 0.05 * kD);
 }
 
-TEST(DemoOutage, WithTheSpeedLogEveryStartStaysInsideOneNauticalMileAfterOneHour) {
-  const OutageDemoResult& r = default_demo();
+void check_WithTheSpeedLogEveryStartStaysInsideOneNauticalMileAfterOneHour(const OutageDemoResult& r) {
   for (BiasStart s : kBiasStarts) {
     const OutageCase* c = r.find(s, true);
     ASSERT_NE(c, nullptr);
@@ -74,11 +69,10 @@ TEST(DemoOutage, WithTheSpeedLogEveryStartStaysInsideOneNauticalMileAfterOneHour
   }
 }
 
-TEST(DemoOutage, WithoutTheSpeedLogZeroBiasesDriftTheMost) {
+void check_WithoutTheSpeedLogZeroBiasesDriftTheMost(const OutageDemoResult& r) {
   // IMU + gyrocompass alone: a MEMS IMU's free-inertial hour. Zero biases (0.1 deg/s gyro bias left in) drift
   // the furthest; the two estimates both leave the 1 NM criterion far behind (the bias instability of the
   // paper's IMU, 5e-3 deg/s at 300 s, moves the bias by more than either estimate's error within minutes).
-  const OutageDemoResult& r = default_demo();
   const OutageCase* zero = r.find(BiasStart::kZero, false);
   const OutageCase* ours = r.find(BiasStart::kInitialization, false);
   const OutageCase* ekf = r.find(BiasStart::kEkfConvergence, false);
@@ -86,6 +80,28 @@ TEST(DemoOutage, WithoutTheSpeedLogZeroBiasesDriftTheMost) {
   EXPECT_GT(zero->final_drift_m, ours->final_drift_m);
   EXPECT_GT(zero->final_drift_m, ekf->final_drift_m);
   for (std::size_t k = 0; k < r.checkpoints_s.size(); ++k) EXPECT_GT(zero->drift_m[k], ours->drift_m[k]) << k;
+}
+
+// The four checks of the default demo, each in its own function: a fatal failure (ASSERT) ends only its own check,
+// as it did when they were four tests.
+TEST(DemoOutage, DefaultDemoChecks) {
+  const OutageDemoResult r = run_default_demo();
+  {
+    SCOPED_TRACE("EveryCaseAlignsAndTheAidedPartIsCentimetreLevel");
+    check_EveryCaseAlignsAndTheAidedPartIsCentimetreLevel(r);
+  }
+  {
+    SCOPED_TRACE("TheInitializationCaseStartsTheOutageWithTheInitializationsBiases");
+    check_TheInitializationCaseStartsTheOutageWithTheInitializationsBiases(r);
+  }
+  {
+    SCOPED_TRACE("WithTheSpeedLogEveryStartStaysInsideOneNauticalMileAfterOneHour");
+    check_WithTheSpeedLogEveryStartStaysInsideOneNauticalMileAfterOneHour(r);
+  }
+  {
+    SCOPED_TRACE("WithoutTheSpeedLogZeroBiasesDriftTheMost");
+    check_WithoutTheSpeedLogZeroBiasesDriftTheMost(r);
+  }
 }
 
 }  // namespace
