@@ -118,7 +118,7 @@ TEST(DemoOutage, LandscapeRunGivesTheRefinerPathsResidualsAndTheirPlots) {
   opt.config = io::load_config_string(
       "", "test",
       {"init.xy.method=xy_ceres", "init.xy.rerun_covariance_interval_s=0.2", "init.xy.grid_min_mps2=-0.02",
-       "init.xy.grid_max_mps2=0.08", "imu.rate_hz=50", "simulation.duration_s=600", "init.window.length_s=600"});
+       "init.xy.grid_max_mps2=0.08", "init.xy.grid_max_loops=2", "imu.rate_hz=50", "simulation.duration_s=600", "init.window.length_s=600"});
   opt.outage_s = 120.0;
   opt.out_dir = dir.string();
   opt.xy_landscape_points = 3;

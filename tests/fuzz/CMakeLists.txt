@@ -37,7 +37,8 @@ list(APPEND fuzz_config_srcs ${PROJECT_SOURCE_DIR}/io/dds_config.cpp ${PROJECT_S
      ${PROJECT_SOURCE_DIR}/io/filter_settings.cpp)
 set(fuzz_config_deps_srcs "")
 foreach(src nav/earth nav/signal nav/sim_random nav/sim_sensors nav/sim_ship_motion nav/simulator nav/tg_sampled
-            nav/trajectory_generator filters/alignment filters/ekf_config filters/error_state init/init_config
+            nav/trajectory_generator filters/alignment filters/ekf_config filters/error_state filters/imu_saturation
+            init/init_config
             init/strategy_params init/xy_config)
   list(APPEND fuzz_config_deps_srcs ${PROJECT_SOURCE_DIR}/${src}.cpp)
 endforeach()

@@ -20,7 +20,11 @@ TEST(XyRefine, StraightCalmVoyageTriggersTheGuard) {
   // No turn and no speed change: a_h = 0, so x / y enter the altitude only through the quadratic tilt term
   // (which accel z absorbs): the guard must keep the prior and say why.
   XyCase c(testing::xy_voyage_config(4, 0.039, 0.016, Manoeuvre::kStraight));
-  const std::unique_ptr<XyRefiner> ceres = plugins::make_xy_ceres_refiner(testing::test_xy_config());
+  // The coarse stage (init.xy.coarse_points) cannot make a straight voyage observable; it is left out for time
+  // (284 s under ASan with it).
+  XyRefineConfig cfg = testing::test_xy_config();
+  cfg.coarse_points = 0;
+  const std::unique_ptr<XyRefiner> ceres = plugins::make_xy_ceres_refiner(cfg);
   const XyRefinement r = ceres->refine(c.context);
   std::printf("[xy] guard: %s\n", r.message.c_str());
   EXPECT_FALSE(r.observable);

@@ -58,7 +58,10 @@ TEST(XyLandscape, CeresPathRunsFromTheStartToTheResultDownhill) {
 }
 
 TEST(XyLandscape, GridPathIsTheLoopTable) {
-  const XyRefineConfig cfg = config();
+  // Two loops and refinement passes are enough for the structure (the grid walks the smooth valley in many
+  // loops otherwise: 380 s under ASan with ten).
+  XyRefineConfig cfg = config();
+  cfg.grid_max_loops = 2;
   const XyRefinement r = plugins::make_xy_grid_refiner(cfg)->refine(short_case().context);
   ASSERT_GE(r.path.size(), 4u);
   EXPECT_EQ(r.path[0].axis, '-');
