@@ -77,6 +77,13 @@ struct XyCase {
   Eigen::Vector3d truth() const { return voyage.injected.accel_bias_mean_mps2; }
 };
 
+/// A 10-minute zig-zag with the simulation pair (seed 7): cheap re-runs (~0.03 s), enough for the objective's
+/// and the paths' properties. Built once per process.
+inline XyCase& short_zigzag_case() {
+  static XyCase c(xy_voyage_config(7, 0.039, 0.016, Manoeuvre::kZigZag, 600.0));
+  return c;
+}
+
 /// The refiner options of the tests: defaults, re-runs with 200 ms covariance propagation (see
 /// XyRefineConfig::rerun_covariance_interval_s).
 inline XyRefineConfig test_xy_config() {

@@ -12,14 +12,8 @@
 namespace shipnav::init {
 namespace {
 
-using testing::Manoeuvre;
-using testing::XyCase;
 
-// A 10-minute zig-zag (cheap re-runs) and a grid range cut to 11 points per scan.
-XyCase& short_case() {
-  static XyCase c(testing::xy_voyage_config(7, 0.039, 0.016, Manoeuvre::kZigZag, 600.0));
-  return c;
-}
+// testing::short_zigzag_case() and a grid range cut to 11 points per scan.
 XyRefineConfig config() {
   XyRefineConfig c = testing::test_xy_config();
   c.grid_min_mps2 = -0.02;
@@ -28,10 +22,10 @@ XyRefineConfig config() {
 }
 
 TEST(XyLandscape, CeresPathRunsFromTheStartToTheResultDownhill) {
-  const XyRefinement r = plugins::make_xy_ceres_refiner(config())->refine(short_case().context);
+  const XyRefinement r = plugins::make_xy_ceres_refiner(config())->refine(testing::short_zigzag_case().context);
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_EQ(r.path.front().loop, 0);
-  const Eigen::Vector3d prior = short_case().context.strategy_estimate.bias.tail<3>();
+  const Eigen::Vector3d prior = testing::short_zigzag_case().context.strategy_estimate.bias.tail<3>();
   EXPECT_EQ(r.path.front().accel_bias_mps2, prior);  // inside the bounds: not clamped
   EXPECT_DOUBLE_EQ(r.path.front().cost, r.initial_cost);
   // Then the coarse stage's best grid point when it beats the estimate (loop 0, axis 'c'), then the
@@ -48,7 +42,7 @@ TEST(XyLandscape, CeresPathRunsFromTheStartToTheResultDownhill) {
   // Without the coarse stage Ceres starts where the estimate is.
   XyRefineConfig local = config();
   local.coarse_points = 0;
-  const XyRefinement l = plugins::make_xy_ceres_refiner(local)->refine(short_case().context);
+  const XyRefinement l = plugins::make_xy_ceres_refiner(local)->refine(testing::short_zigzag_case().context);
   ASSERT_GE(l.path.size(), 2u);
   EXPECT_NE(l.path[1].axis, 'c');
   EXPECT_LT(l.objective_evaluations, r.objective_evaluations);
@@ -62,7 +56,7 @@ TEST(XyLandscape, GridPathIsTheLoopTable) {
   // loops otherwise: 380 s under ASan with ten).
   XyRefineConfig cfg = config();
   cfg.grid_max_loops = 2;
-  const XyRefinement r = plugins::make_xy_grid_refiner(cfg)->refine(short_case().context);
+  const XyRefinement r = plugins::make_xy_grid_refiner(cfg)->refine(testing::short_zigzag_case().context);
   ASSERT_GE(r.path.size(), 4u);
   EXPECT_EQ(r.path[0].axis, '-');
   EXPECT_EQ(r.path[0].accel_bias_mps2.head<2>(), Eigen::Vector2d::Zero());  // the paper's start (0, 0)
@@ -86,7 +80,7 @@ TEST(XyLandscape, GridPathIsTheLoopTable) {
 
 TEST(XyLandscape, IsTheObjectiveOnTheGridAroundThePaths) {
   const XyRefineConfig cfg = config();
-  const XyObjective objective(short_case().context, cfg);
+  const XyObjective objective(testing::short_zigzag_case().context, cfg);
   XyRefinement a;
   a.accel_bias_mps2 = Eigen::Vector3d(0.03, 0.01, -0.01);
   a.path.push_back({0, '-', Eigen::Vector3d(0.0, -0.01, -0.01), 1.0});

@@ -14,17 +14,11 @@
 namespace shipnav::init {
 namespace {
 
-using testing::Manoeuvre;
 using testing::XyCase;
 
-// A 10-minute zig-zag (cheap: ~0.03 s per re-run) is enough for these properties.
-XyCase& short_case() {
-  static XyCase c(testing::xy_voyage_config(7, 0.039, 0.016, Manoeuvre::kZigZag, 600.0));
-  return c;
-}
 
 TEST(XyObjective, DeterministicAndThreadSafe) {
-  XyCase& c = short_case();
+  XyCase& c = testing::short_zigzag_case();
   const XyObjective obj(c.context, testing::test_xy_config());
   const Eigen::Vector3d b = c.truth();
   const XyEvaluation a = obj.evaluate(b);
@@ -50,7 +44,7 @@ TEST(XyObjective, DeterministicAndThreadSafe) {
 }
 
 TEST(XyObjective, ResidualVariants) {
-  XyCase& c = short_case();
+  XyCase& c = testing::short_zigzag_case();
   const Eigen::Vector3d b = c.truth();
   for (XyResidual v : {XyResidual::kDifference, XyResidual::kInnovation, XyResidual::kIncrement}) {
     XyRefineConfig cfg = testing::test_xy_config();
@@ -79,7 +73,7 @@ TEST(XyObjective, ResidualVariants) {
 TEST(XyObjective, DifferenceStepStudy) {
   // Justifies diff_step_mps2: the central-difference derivative of every residual w.r.t. x, y (and z) for
   // steps 1e-8 .. 1e-2. Round-off of the EKF re-run shows at small steps, truncation (O(h^2)) at large ones.
-  XyCase& c = short_case();
+  XyCase& c = testing::short_zigzag_case();
   const XyObjective obj(c.context, testing::test_xy_config());
   const double steps[] = {1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2};
   for (int axis = 0; axis < 3; ++axis) {
@@ -139,7 +133,7 @@ TEST(XyObjective, CovarianceHelpersAndGuard) {
 }
 
 TEST(XyObjective, BadInputsAreNamed) {
-  XyCase& c = short_case();
+  XyCase& c = testing::short_zigzag_case();
   RefineContext ctx = c.context;
   ctx.window = nullptr;
   EXPECT_THROW(XyObjective(ctx, XyRefineConfig{}), std::invalid_argument);
