@@ -1,4 +1,5 @@
-// X/Y refinement: xy_ceres against the paper's grid loop (xy_grid) on the same 30-minute window, with and
+// X/Y refinement: xy_ceres against the paper's grid loop (xy_grid) on the same 30-minute window (the calibration
+// zig-zag of a small ship, as in the accuracy tests), with and
 // without concurrent EKF re-runs. Counters: ekf_reruns (objective evaluations), error_mps2 (max |x|, |y| error
 // against the realised truth), s_per_rerun, final_cost_m2, and on the grid its ratios to xy_ceres of the same run
 // (reruns_ratio_grid_over_ceres, wall_ratio_grid_over_ceres, also printed). One iteration each: a refinement
@@ -17,7 +18,9 @@ namespace shipnav::init {
 namespace {
 
 testing::XyCase& bench_case() {
-  static testing::XyCase c(testing::xy_voyage_config(1, 0.039, 0.016, testing::Manoeuvre::kZigZag));
+  // The reference voyage of the accuracy tests (tests/init/xy_refine_test.cpp), seed 1.
+  static testing::XyCase c(testing::xy_voyage_config(1, 0.039, 0.016, testing::Manoeuvre::kCalibration, 1800.0,
+                                                     testing::small_ship_hull()));
   return c;
 }
 

@@ -102,6 +102,10 @@ simulation:
     pitch_amplitude_deg: 1                  # [deg] pitch amplitude; range [0, 30]
     yaw_amplitude_deg: 0.5                  # [deg] yaw amplitude; range [0, 30]
     heave_amplitude_m: 0.5                  # [m] heave amplitude; range [0, 20]
+  # attitude response of the hull to the manoeuvres (heel in turns, running trim); 0: rigid hull
+  hull:
+    turn_heel_factor: 0                     # heel in turns: roll = -factor * speed * turn rate / g, outward (the steady-turn balance; the factor is (KG - T/2) / GM, about 3 for a small ship: 1.8 deg in a 1 deg/s turn at 6 m/s); 0: rigid hull; range [0, 20]
+    speed_trim_deg_per_mps2: 0              # [deg/(m/s)^2] running trim: pitch += k * speed^2, bow up (0.011: 0.4 deg at 6 m/s); 0: none; range [-0.5, 0.5]
   # physics of the ideal IMU (trajectory generator)
   tg:
     earth_rate: true                        # the ideal IMU includes the earth rate (false: paper-parity tests)

@@ -34,6 +34,7 @@ inline const Unit kMilliSec{"ms", 1.0, 1000.0};
 inline const Unit kDeg{"deg", kDegToRad, 1.0};
 inline const Unit kDegPerSec{"deg/s", kDegToRad, 1.0};
 inline const Unit kDegPerHour{"deg/h", kDegToRad, 3600.0};
+inline const Unit kDegPerMps2{"deg/(m/s)^2", kDegToRad, 1.0};                // -> rad/(m/s)^2
 inline const Unit kDegPerRootHour{"deg/sqrt(h)", kDegToRad, 60.0};          // -> rad/sqrt(s) = rad/s/sqrt(Hz)
 inline const Unit kDegPerHourPerRootHour{"deg/h/sqrt(h)", kDegToRad, 216000.0};  // -> rad/s/sqrt(s)
 inline const Unit kMpsPerRootHour{"m/s/sqrt(h)", 1.0, 60.0};                 // -> m/s/sqrt(s) = m/s^2/sqrt(Hz)

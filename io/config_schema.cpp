@@ -431,6 +431,15 @@ void simulation_keys(Keys& k) {
   sea.number("heave_amplitude_m", kMeter, closed(0.0, 20.0), 0.5, "heave amplitude",
              SHIPNAV_CFG(simulation.sea.heave_amplitude_m));
 
+  Keys hull = k.sub("hull");
+  hull.number("turn_heel_factor", kNoUnit, closed(0.0, 20.0), 0.0,
+              "heel in turns: roll = -factor * speed * turn rate / g, outward (the steady-turn balance; the factor is "
+              "(KG - T/2) / GM, about 3 for a small ship: 1.8 deg in a 1 deg/s turn at 6 m/s); 0: rigid hull",
+              SHIPNAV_CFG(simulation.hull.turn_heel_factor));
+  hull.number("speed_trim_deg_per_mps2", kDegPerMps2, closed(-0.5, 0.5), 0.0,
+              "running trim: pitch += k * speed^2, bow up (0.011: 0.4 deg at 6 m/s); 0: none",
+              SHIPNAV_CFG(simulation.hull.speed_trim_rad_per_mps2));
+
   Keys tg = k.sub("tg");
   tg.boolean("earth_rate", true, "the ideal IMU includes the earth rate (false: paper-parity tests)",
              SHIPNAV_CFG(simulation.tg.earth_rate));
@@ -506,6 +515,7 @@ const std::pair<const char*, const char*> kSubSectionDocs[] = {
     {"simulation.start", "where and how the voyage starts"},
     {"simulation.voyage", "manoeuvre limits and the legs of the voyage"},
     {"simulation.sea_state", "sea-state motion: sums of sinusoids with periods drawn from the seed"},
+    {"simulation.hull", "attitude response of the hull to the manoeuvres (heel in turns, running trim); 0: rigid hull"},
     {"simulation.tg", "physics of the ideal IMU (trajectory generator)"},
     {"simulation.injected_bias", "the truth biases of the simulated IMU (per axis, body FRD)"},
 };

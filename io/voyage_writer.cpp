@@ -343,6 +343,8 @@ std::string render_injected_json(const SimulatedVoyage& v) {
                         {"wave_periods_s", inj.wave_periods_s},
                         {"wave_phases_rad", inj.wave_phases_rad},
                         {"wave_amplitudes_rad_or_m", inj.wave_amplitudes}};
+  j["hull"] = Json{{"turn_heel_factor", c.hull.turn_heel_factor},
+                   {"speed_trim_deg_per_mps2", c.hull.speed_trim_rad_per_mps2 * rot::kRadToDeg}};
   j["trajectory_generator"] = Json{{"earth_rate", c.tg.earth_rate}, {"transport_rate", c.tg.transport_rate}};
   j["counts"] = Json{{"imu", v.imu.size()},
                      {"truth", v.truth.size()},

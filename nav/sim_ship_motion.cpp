@@ -140,8 +140,14 @@ void voyage_steps(const VoyageProfile& voyage, std::vector<SmoothStep>& speed_st
   }
 }
 
-ShipMotion::ShipMotion(const VoyageProfile& voyage, SeaMotion sea)
-    : start_speed_(voyage.start_speed_mps), start_course_(voyage.start_heading_rad), sea_(std::move(sea)) {
+ShipMotion::ShipMotion(const VoyageProfile& voyage, SeaMotion sea) : ShipMotion(voyage, std::move(sea), HullResponse{}) {}
+
+ShipMotion::ShipMotion(const VoyageProfile& voyage, SeaMotion sea, const HullResponse& hull)
+    : start_speed_(voyage.start_speed_mps),
+      start_course_(voyage.start_heading_rad),
+      sea_(std::move(sea)),
+      turn_heel_factor_(hull.turn_heel_factor),
+      speed_trim_(hull.speed_trim_rad_per_mps2) {
   voyage_steps(voyage, speed_steps_, course_steps_);
   for (const auto* steps : {&speed_steps_, &course_steps_}) {
     for (const SmoothStep& s : *steps) {
@@ -168,6 +174,19 @@ SmoothStep::Value ShipMotion::course(double t_s) const {
   return v;
 }
 
+ShipMotion::HullAngles ShipMotion::hull_angles(const SmoothStep::Value& s, const SmoothStep::Value& c) const {
+  // HullResponse: phi = -k_heel s chi' / g (outward heel), theta = k_trim s^2; the rates by the chain rule
+  // (s and chi are C2, so the added angles are C1 and the body rates continuous).
+  HullAngles h;
+  constexpr double kStandardGravity_mps2 = 9.80665;  // the balance is a small-angle approximation anyway
+  const double k = turn_heel_factor_ / kStandardGravity_mps2;
+  h.roll_rad = -k * s.value * c.rate;
+  h.roll_rate_radps = -k * (s.rate * c.rate + s.value * c.rate_dot);
+  h.pitch_rad = speed_trim_ * s.value * s.value;
+  h.pitch_rate_radps = 2.0 * speed_trim_ * s.value * s.rate;
+  return h;
+}
+
 Eigen::Vector3d ShipMotion::velocity_n(double t_s) const {
   const double s = speed(t_s).value;
   const double c = course(t_s).value;
@@ -176,9 +195,11 @@ Eigen::Vector3d ShipMotion::velocity_n(double t_s) const {
 
 rot::Euler ShipMotion::euler(double t_s) const {
   rot::Euler e;
-  e.roll_rad = eval_waves_value(sea_.roll, t_s);
-  e.pitch_rad = eval_waves_value(sea_.pitch, t_s);
-  e.yaw_rad = course(t_s).value + eval_waves_value(sea_.yaw, t_s);
+  const SmoothStep::Value c = course(t_s);
+  const HullAngles h = hull_angles(speed(t_s), c);
+  e.roll_rad = eval_waves_value(sea_.roll, t_s) + h.roll_rad;
+  e.pitch_rad = eval_waves_value(sea_.pitch, t_s) + h.pitch_rad;
+  e.yaw_rad = c.value + eval_waves_value(sea_.yaw, t_s);
   return e;
 }
 
@@ -198,10 +219,11 @@ MotionState ShipMotion::at(double t_s) const {
   m.v_n = {s.value * cc, s.value * sc, -heave.x_dot};
   // a_n = d(v_n)/dt: [s' cos(chi) - s chi' sin(chi), s' sin(chi) + s chi' cos(chi), -heave_ddot]
   m.a_n = {s.rate * cc - s.value * c.rate * sc, s.rate * sc + s.value * c.rate * cc, -heave.x_ddot};
-  m.euler.roll_rad = roll.x;
-  m.euler.pitch_rad = pitch.x;
+  const HullAngles h = hull_angles(s, c);
+  m.euler.roll_rad = roll.x + h.roll_rad;
+  m.euler.pitch_rad = pitch.x + h.pitch_rad;
   m.euler.yaw_rad = c.value + yaw.x;
-  m.euler_rates_radps = {roll.x_dot, pitch.x_dot, c.rate + yaw.x_dot};
+  m.euler_rates_radps = {roll.x_dot + h.roll_rate_radps, pitch.x_dot + h.pitch_rate_radps, c.rate + yaw.x_dot};
   m.q_nb = rot::euler_to_quat(m.euler);
   m.omega_nb_b = rot::euler_rates_to_body_rate(m.euler, m.euler_rates_radps);
   return m;

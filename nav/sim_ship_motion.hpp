@@ -14,6 +14,7 @@
 namespace shipnav {
 struct VoyageProfile;
 struct SeaState;
+struct HullResponse;
 }  // namespace shipnav
 
 namespace shipnav::sim {
@@ -65,7 +66,7 @@ struct MotionState {
   double course_rad = 0.0;      ///< course over ground (unwrapped), the wave-free heading
   Eigen::Vector3d v_n = Eigen::Vector3d::Zero();  ///< NED velocity [m/s]
   Eigen::Vector3d a_n = Eigen::Vector3d::Zero();  ///< d(v_n)/dt, analytic [m/s^2]
-  rot::Euler euler;                                ///< roll, pitch from the waves; yaw = course + yaw waves
+  rot::Euler euler;                                ///< roll, pitch from the waves (+ hull response); yaw = course + yaw waves
   Eigen::Vector3d euler_rates_radps = Eigen::Vector3d::Zero();  ///< d(roll, pitch, yaw)/dt, analytic
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();
   Eigen::Vector3d omega_nb_b = Eigen::Vector3d::Zero();  ///< from the Euler rates (Titterton & Weston 3.52)
@@ -76,6 +77,8 @@ struct MotionState {
 class ShipMotion {
  public:
   ShipMotion(const VoyageProfile& voyage, SeaMotion sea);
+  /// With the hull's attitude response to the manoeuvres (HullResponse: heel in turns, running trim).
+  ShipMotion(const VoyageProfile& voyage, SeaMotion sea, const HullResponse& hull);
 
   MotionState at(double t_s) const;
   /// NED velocity only (what the position ODE needs), cheaper than at().
@@ -95,12 +98,19 @@ class ShipMotion {
  private:
   SmoothStep::Value speed(double t_s) const;
   SmoothStep::Value course(double t_s) const;
+  /// Roll and pitch added by the hull response, and their rates.
+  struct HullAngles {
+    double roll_rad = 0.0, pitch_rad = 0.0, roll_rate_radps = 0.0, pitch_rate_radps = 0.0;
+  };
+  HullAngles hull_angles(const SmoothStep::Value& speed, const SmoothStep::Value& course) const;
 
   double start_speed_ = 0.0;
   double start_course_ = 0.0;
   std::vector<SmoothStep> speed_steps_;
   std::vector<SmoothStep> course_steps_;
   SeaMotion sea_;
+  double turn_heel_factor_ = 0.0;
+  double speed_trim_ = 0.0;
   std::vector<double> breakpoints_;
 };
 

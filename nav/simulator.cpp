@@ -202,6 +202,10 @@ std::string validate(const SimulatorConfig& cfg) {
   c.in_range("sea.yaw_amplitude_rad", s.yaw_amplitude_rad, 0.0, kMaxYawAmp_rad, "rad (<= 30 deg)");
   c.in_range("sea.heave_amplitude_m", s.heave_amplitude_m, 0.0, kMaxHeaveAmp_m, "m");
 
+  // Hull response
+  c.in_range("hull.turn_heel_factor", cfg.hull.turn_heel_factor, 0.0, 20.0, "(KG - T/2) / GM");
+  c.in_range("hull.speed_trim_rad_per_mps2", cfg.hull.speed_trim_rad_per_mps2, -0.01, 0.01, "rad/(m/s)^2");
+
   // IMU
   if (cfg.imu.kind != ImuKind::kRate && cfg.imu.kind != ImuKind::kIncrement) {
     c.add("imu.kind", static_cast<int>(cfg.imu.kind), "is not a valid ImuKind");
@@ -328,7 +332,7 @@ SimulatedVoyage simulate_voyage(const SimulatorConfig& cfg) {
       }
     }
   }
-  const sim::ShipMotion motion(cfg.voyage, std::move(sea));
+  const sim::ShipMotion motion(cfg.voyage, std::move(sea), cfg.hull);
   sim::PositionIntegrator position(motion, cfg.voyage.start, 0.0);
 
   // --- time grid ----------------------------------------------------------------------------------------

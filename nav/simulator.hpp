@@ -53,6 +53,23 @@ struct SeaState {
   double heave_amplitude_m = 0.5;
 };
 
+/// Quasi-static attitude response of the hull to the manoeuvres, added to the sea-state roll / pitch. Both are
+/// off (0) by default: the hull is then rigid and only the waves move it (the behaviour of every existing test).
+///  - Heel in a steady turn: the centrifugal heeling moment Delta (V^2 / R) (KG - T/2) / g balances the righting
+///    moment Delta GM sin(phi) (the classical small-angle turning balance, e.g. Biran & Lopez-Pulido, "Ship
+///    Hydrostatics and Stability", 2nd ed., section 6.7), so phi = -turn_heel_factor * a_c / g with the
+///    centripetal acceleration a_c = speed * course rate and turn_heel_factor = (KG - T/2) / GM. The heel is
+///    outward: a starboard turn (course rate > 0) heels the ship to port (roll < 0 in FRD). A small ship with
+///    KG - T/2 = 3 m and GM = 1 m (factor 3) heels 1.8 deg in a 1 deg/s turn at 6 m/s.
+///  - Running trim: pitch += speed_trim_rad_per_mps2 * speed^2 (bow up at speed: squat and dynamic trim grow
+///    with the square of the speed at displacement Froude numbers); 1.9e-4 rad/(m/s)^2 is 0.4 deg at 6 m/s.
+/// The response is quasi-static (no roll lag): the manoeuvres' 10-20 s ramps are slower than a hull's roll
+/// period. Both feed the IMU (the body rates of the added angles), the gyrocompass and the truth.
+struct HullResponse {
+  double turn_heel_factor = 0.0;         ///< (KG - T/2) / GM [-]; 0: no heel in turns; validate(): [0, 20]
+  double speed_trim_rad_per_mps2 = 0.0;  ///< [rad / (m/s)^2]; 0: no running trim; validate(): |k| <= 0.01
+};
+
 /// IMU error model. Frames FRD, SI units. White noise is given as a density (angle / velocity random walk);
 /// the per-sample STD at rate f is density * sqrt(f). See README "IMU noise units" for how the paper's
 /// noise table maps onto these fields.
@@ -142,6 +159,7 @@ struct SimulatorConfig {
   TgOptions tg;                  ///< physics used to produce the ideal IMU (keep defaults for realism)
   VoyageProfile voyage;
   SeaState sea;
+  HullResponse hull;
   ImuSimConfig imu;
   GnssSimConfig gnss;
   HeadingSimConfig heading;

@@ -12,7 +12,16 @@
 
 namespace shipnav::init::testing {
 
-enum class Manoeuvre { kDefault, kZigZag, kStraight };
+enum class Manoeuvre { kDefault, kZigZag, kStraight, kCalibration };
+
+/// The hull of a small ship (HullResponse): (KG - T/2) / GM = 3 (1.8 deg of outward heel in a 1 deg/s turn at
+/// 6 m/s) and 0.4 deg of running trim at 6 m/s. The rigid hull (HullResponse{}) has neither.
+inline HullResponse small_ship_hull() {
+  HullResponse h;
+  h.turn_heel_factor = 3.0;
+  h.speed_trim_rad_per_mps2 = 1.9e-4;
+  return h;
+}
 
 /// NOTE(rates): IMU 20 Hz (ship motion: wave periods >= 5 s, manoeuvres >= 10 s ramps, so 100 samples per
 /// shortest period), RTK GNSS 5 Hz and a 10 Hz gyrocompass (as in the EKF tests). The re-runs' cost is
@@ -21,11 +30,24 @@ enum class Manoeuvre { kDefault, kZigZag, kStraight };
 /// observability (the guard fires on the zig-zag voyage), so the rates of the sensors that carry the signal
 /// are kept and only the IMU rate is lowered.
 inline SimulatorConfig xy_voyage_config(std::uint64_t seed, double accel_x, double accel_y, Manoeuvre m,
-                                        double duration_s = 1800.0) {
+                                        double duration_s = 1800.0, const HullResponse& hull = HullResponse{}) {
   SimulatorConfig sc = filters::testing::voyage_config(duration_s, 20.0, seed);
   sc.imu.errors.accel_bias_mps2.x() = accel_x;
   sc.imu.errors.accel_bias_mps2.y() = accel_y;
-  if (m == Manoeuvre::kZigZag) {
+  sc.hull = hull;
+  if (m == Manoeuvre::kCalibration) {
+    // The calibration zig-zag: +-40 deg course changes every 100 s with the engine ordered 7 <-> 3 m/s at up to
+    // 0.1 m/s^2. What limits x is the longitudinal acceleration (x couples into the altitude through the pitch
+    // tilt the filter builds to absorb it, and through the running trim), so the legs are shorter and the
+    // speed changes larger than the zig-zag's; the turns do the same for y.
+    sc.voyage.legs.clear();
+    sc.voyage.start_speed_mps = 0.0;
+    sc.voyage.max_accel_mps2 = 0.1;
+    const int n = static_cast<int>(duration_s / 100.0);
+    for (int i = 0; i < n; ++i) {
+      sc.voyage.legs.push_back({100.0, i % 2 ? 3.0 : 7.0, (i % 2 ? -1.0 : 1.0) * 40.0 * filters::testing::kD});
+    }
+  } else if (m == Manoeuvre::kZigZag) {
     // A zig-zag: +-40 deg heading changes every 150 s with speed changes 6 <-> 4 m/s (turns give the
     // centripetal acceleration that makes y visible, speed changes the longitudinal one for x).
     sc.voyage.legs.clear();

@@ -1,5 +1,6 @@
 // X/Y accelerometer refinement on simulated 30-minute voyages (issue 5): xy_ceres over 10 seeds for the
-// paper's simulation pair (0.039, 0.016) and its real-data pair (0.0405, 0.1615), and xy_grid beside it. A
+// paper's simulation pair (0.039, 0.016) and its real-data pair (0.0405, 0.1615), and xy_grid beside it, on the
+// calibration zig-zag of a small ship (see below). A
 // Monte-Carlo executable (label monte_carlo); the guard and the registry are in xy_guard_test.cpp.
 #include <gtest/gtest.h>
 
@@ -50,14 +51,17 @@ void print_row(const char* method, const char* pair, const Row& r) {
               r.sigma.y(), r.observable ? 1 : 0, r.iterations, r.evals, r.seconds);
 }
 
-// Thresholds. kTarget is the issue's 5e-3 m/s^2; kBound is what the test enforces per seed: the X/Y signature
-// in the altitude is the first-order term a_h . b_h / g during manoeuvres (0.1 m/s^2 centripetal, 0.05 m/s^2
-// longitudinal), against the accel-z Gauss-Markov wander of the paper's IMU (T1: 7.8e-5 m/s^2, tau 300 s),
-// which alone puts the 1-sigma of x / y at a few 1e-3 m/s^2 on this voyage; the paper's own simulation error
-// for X was 1.2e-2 (P2, 30 min). kBound = 1.2e-2 (the paper's X error); the RMS over the seeds must meet the
-// 5e-3 target (printed; see ceres_over_seeds for what is enforced).
+// The reference voyage of the accuracy tests: 30 minutes of the calibration zig-zag (+-40 deg every 100 s,
+// 7 <-> 3 m/s) by a small ship that heels in turns and trims with speed (testing::small_ship_hull()), the
+// paper's IMU noise. What the X/Y accuracy depends on (benchmarks/xy_noise_bench, xy_sensitivity_bench):
+//  - x enters the altitude through the longitudinal accelerations (the pitch tilt that absorbs b_x, times
+//    a_x) and the running trim; y through the turns (a_c times the roll tilt) and the heel (b_y sin(phi));
+//  - against them stand the GNSS height noise (5 cm), the accel velocity random walk and the accel-z
+//    Gauss-Markov wander (7.8e-5 m/s^2, tau 300 s) of the paper's IMU.
+//  On the gentler zig-zag of a rigid hull (+-40 deg every 150 s, 6 <-> 4 m/s) the RMS error was x 6.0e-3,
+//  y 4.8e-3 (5 of 10 seeds within 5e-3), information-limited: the errors matched the reported sigma.
+// kTarget is the issue's 5e-3 m/s^2, enforced per seed and per axis.
 constexpr double kTarget = 5e-3;
-constexpr double kBound = 1.2e-2;
 
 void ceres_over_seeds(double ax, double ay, const char* pair) {
   const std::unique_ptr<XyRefiner> ceres = plugins::make_xy_ceres_refiner(testing::test_xy_config());
@@ -66,12 +70,12 @@ void ceres_over_seeds(double ax, double ay, const char* pair) {
   double sum_sigma_x = 0.0, sum_sigma_y = 0.0;
   double seconds = 0.0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    XyCase c(testing::xy_voyage_config(seed, ax, ay, Manoeuvre::kZigZag));
+    XyCase c(testing::xy_voyage_config(seed, ax, ay, Manoeuvre::kCalibration, 1800.0, testing::small_ship_hull()));
     const Row r = run(*ceres, c, seed);
     print_row("xy_ceres", pair, r);
     EXPECT_TRUE(r.observable) << "seed " << seed;
-    EXPECT_LT(std::fabs(r.err.x()), kBound) << "seed " << seed;
-    EXPECT_LT(std::fabs(r.err.y()), kBound) << "seed " << seed;
+    EXPECT_LT(std::fabs(r.err.x()), kTarget) << "seed " << seed;
+    EXPECT_LT(std::fabs(r.err.y()), kTarget) << "seed " << seed;
     sum_sigma_x += r.sigma.x();
     sum_sigma_y += r.sigma.y();
     sx2 += r.err.x() * r.err.x();
@@ -82,18 +86,14 @@ void ceres_over_seeds(double ax, double ay, const char* pair) {
     ++n;
   }
   const double rms_x = std::sqrt(sx2 / n), rms_y = std::sqrt(sy2 / n);
-  std::printf("[xy] xy_ceres %s: RMS error x %.5f y %.5f m/s^2; %d / %d seeds with both within %.0e; mean %.1f "
-              "re-runs, %.2f s per refinement\n",
-              pair, rms_x, rms_y, within, n, kTarget, static_cast<double>(evals) / n, seconds / n);
-  // The issue's target is RMS < 5e-3 per axis; measured (sim pair) x 6.1e-3, y 4.8e-3: Y meets it, X does
-  // not. What is enforced: the errors stay within 2x the reported sigma in RMS. The residual-variance-scaled
-  // covariance treats the time-correlated residuals as independent and is optimistic; measured RMS / sigma
-  // 1.2 (x) and 1.6 (y) over the 10 seeds.
+  std::printf("[xy] xy_ceres %s: RMS error x %.5f y %.5f m/s^2, mean sigma x %.5f y %.5f; %d / %d seeds with both "
+              "within %.0e; mean %.1f re-runs, %.2f s per refinement\n",
+              pair, rms_x, rms_y, sum_sigma_x / n, sum_sigma_y / n, within, n, kTarget,
+              static_cast<double>(evals) / n, seconds / n);
+  // The reported sigma is honest: the RMS error stays within 2x the mean reported 1-sigma per axis (the
+  // residual-variance-scaled covariance treats the time-correlated residuals as independent).
   EXPECT_LT(rms_x, 2.0 * sum_sigma_x / n);
   EXPECT_LT(rms_y, 2.0 * sum_sigma_y / n);
-  if (rms_x > kTarget || rms_y > kTarget) {
-    std::printf("[xy] NOTE: the 5e-3 RMS target is not met on this axis set (see the issue 5 report)\n");
-  }
 }
 
 TEST(XyRefine, CeresRecoversTheSimulationPairOverTenSeeds) { ceres_over_seeds(0.039, 0.016, "sim"); }
@@ -114,7 +114,8 @@ TEST(XyRefine, DISABLED_GridBesideCeresOnTheSameWindow) {
   const double pairs[2][2] = {{0.039, 0.016}, {0.0405, 0.1615}};
   for (int p = 0; p < 2; ++p) {
     const std::uint64_t seed = 1;
-    XyCase c(testing::xy_voyage_config(seed, pairs[p][0], pairs[p][1], Manoeuvre::kZigZag));
+    XyCase c(testing::xy_voyage_config(seed, pairs[p][0], pairs[p][1], Manoeuvre::kCalibration, 1800.0,
+                                       testing::small_ship_hull()));
     XyRefinement rg, rc;
     const Row g = run(*grid, c, seed, &rg);
     const Row k = run(*ceres, c, seed, &rc);
@@ -126,8 +127,8 @@ TEST(XyRefine, DISABLED_GridBesideCeresOnTheSameWindow) {
                   s.accel_bias_mps2.y(), s.cost);
     }
     EXPECT_TRUE(g.observable);
-    EXPECT_LT(std::fabs(g.err.x()), kBound);
-    EXPECT_LT(std::fabs(g.err.y()), kBound);
+    EXPECT_LT(std::fabs(g.err.x()), kTarget);
+    EXPECT_LT(std::fabs(g.err.y()), kTarget);
     // Both minimise the same cost: the grid (0.01 steps + golden refinement to 1e-4) ends at a cost no lower
     // than Ceres' by more than the refinement resolution allows, and Ceres needs far fewer re-runs.
     EXPECT_LE(rc.final_cost, rg.final_cost * (1.0 + 1e-3));

@@ -186,6 +186,8 @@ void expect_config_same(const Config& a, const Config& b) {
   EXPECT_SAME(s.sea.pitch_amplitude_rad, t.sea.pitch_amplitude_rad);
   EXPECT_SAME(s.sea.yaw_amplitude_rad, t.sea.yaw_amplitude_rad);
   EXPECT_SAME(s.sea.heave_amplitude_m, t.sea.heave_amplitude_m);
+  EXPECT_SAME(s.hull.turn_heel_factor, t.hull.turn_heel_factor);
+  EXPECT_SAME(s.hull.speed_trim_rad_per_mps2, t.hull.speed_trim_rad_per_mps2);
   expect_imu_same(s.imu, t.imu);
   expect_gnss_same(s.gnss, t.gnss);
   expect_heading_same(s.heading, t.heading);
@@ -934,6 +936,26 @@ TEST(ConfigExamples, ShortAndPaperConfigsLoadAndValidate) {
   EXPECT_EQ(validate(p.simulation), "");
 }
 
+TEST(ConfigExamples, CalibrationZigZagIsTheVoyageOfTheXyTests) {
+  // configs/xy_calibration.yaml spells out the reference voyage of tests/init/xy_refine_test.cpp
+  // (testing::xy_voyage_config(..., Manoeuvre::kCalibration, 1800, small_ship_hull())) for shipnav init.
+  const Config c = load_config_file(kSourceDir + "/configs/xy_calibration.yaml");
+  const SimulatorConfig& s = c.simulation;
+  EXPECT_EQ(validate(s), "");
+  EXPECT_EQ(s.duration_s, 1800.0);
+  EXPECT_EQ(s.voyage.max_accel_mps2, 0.1);
+  ASSERT_EQ(s.voyage.legs.size(), 18u);
+  for (std::size_t i = 0; i < s.voyage.legs.size(); ++i) {
+    EXPECT_EQ(s.voyage.legs[i].duration_s, 100.0) << i;
+    EXPECT_EQ(s.voyage.legs[i].speed_mps, i % 2 ? 3.0 : 7.0) << i;
+    EXPECT_NEAR(s.voyage.legs[i].heading_change_rad, (i % 2 ? -40.0 : 40.0) * kDegToRad, 1e-15) << i;
+  }
+  EXPECT_EQ(s.hull.turn_heel_factor, 3.0);
+  EXPECT_NEAR(s.hull.speed_trim_rad_per_mps2, 1.9e-4, 1e-8);  // 0.010886 deg/(m/s)^2
+  EXPECT_EQ(s.gnss.rate_hz, 5.0);
+  EXPECT_EQ(s.gnss.sigma_vertical_m, 0.05);
+}
+
 TEST(ConfigExamples, EveryConfigInTheFolderLoads) {
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kSourceDir + "/configs")) {
@@ -1050,7 +1072,7 @@ TEST(ConfigSchema, TheWalksCoverEverySectionAndEveryKeyTheConfigsHave) {
   std::set<std::string> leaves;
   collect_leaves(YAML::Load(to_yaml(default_config())), "", &leaves);
   const std::size_t printed = leaves.size();
-  for (const char* f : {"configs/default.yaml", "configs/sim_paper.yaml", "configs/sim_short.yaml"}) {
+  for (const char* f : {"configs/default.yaml", "configs/sim_paper.yaml", "configs/sim_short.yaml", "configs/xy_calibration.yaml"}) {
     collect_leaves(YAML::LoadFile(kSourceDir + "/" + f), "", &leaves);
   }
   for (const std::string& p : leaves) EXPECT_NE(find_key(p), nullptr) << p << " is set in a config but not in the schema";
@@ -1102,7 +1124,8 @@ TEST(ConfigSchema, CoversEveryFieldOfTheSimulatorStructs) {
   EXPECT_EQ(sizeof(GnssSimConfig), 128u);
   EXPECT_EQ(sizeof(HeadingSimConfig), 64u);
   EXPECT_EQ(sizeof(SpeedLogSimConfig), 80u);
-  EXPECT_EQ(sizeof(SimulatorConfig), 704u);
+  EXPECT_EQ(sizeof(HullResponse), 16u);
+  EXPECT_EQ(sizeof(SimulatorConfig), 720u);
 }
 
 TEST(ConfigSchema, ValueFormattingRoundTrips) {

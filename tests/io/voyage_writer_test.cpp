@@ -436,6 +436,8 @@ TEST_F(TempDir, WritesAllFilesWithExpectedCountsAndContent) {
   EXPECT_EQ(j["imu"]["errors_si"]["gyro_bias_radps"][0].get<double>(), v.config.imu.errors.gyro_bias_radps.x());
   EXPECT_NEAR(j["imu"]["realised_bias_mean"]["gyro_deg_per_h"][2].get<double>(), 0.5, 1e-12);
   EXPECT_EQ(j["sea_state"]["wave_periods_s"].size(), 4u);
+  EXPECT_EQ(j["hull"]["turn_heel_factor"], 0.0);  // the rigid hull of the default config
+  EXPECT_EQ(j["hull"]["speed_trim_deg_per_mps2"], 0.0);
   EXPECT_EQ(j["gnss"]["lever_arm_b_m"][2], -10.0);
   EXPECT_EQ(j["gnss"]["outages"][0]["start_s"], 1.5);
   EXPECT_EQ(j["sensor_rates_hz"]["imu"], 100.0);

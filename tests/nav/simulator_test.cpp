@@ -248,6 +248,78 @@ TEST(SimMotion, AnalyticDerivativesMatchFiniteDifferences) {
   EXPECT_LT(max_dw, 1e-6);
 }
 
+TEST(SimMotion, HullHeelsOutwardInTurnsAndTrimsWithSpeed) {
+  // One starboard turn of 90 deg at 1 deg/s and 6 m/s (plateau from 10 to 90 s), then a slow-down to 3 m/s;
+  // calm sea so that the hull response is the only roll / pitch.
+  VoyageProfile p;
+  p.start_speed_mps = 6.0;
+  p.legs = {{200.0, 6.0, 90.0 * M_PI / 180.0}, {300.0, 3.0, 0.0}};
+  SeaState calm;
+  calm.components = 0;
+  HullResponse hull;
+  hull.turn_heel_factor = 3.0;
+  hull.speed_trim_rad_per_mps2 = 1.9e-4;
+  const sim::ShipMotion rigid(p, sim::draw_sea_motion(calm, 1));
+  const sim::ShipMotion heeled(p, sim::draw_sea_motion(calm, 1), hull);
+
+  // Steady turn: phi = -k s chi' / g = -3 * 6 * (pi / 180) / 9.80665 = -0.03204 rad (-1.84 deg), to port.
+  const sim::MotionState turn = heeled.at(50.0);
+  EXPECT_NEAR(turn.euler.roll_rad, -3.0 * 6.0 * (M_PI / 180.0) / 9.80665, 1e-12);
+  EXPECT_NEAR(turn.euler.roll_rad * 180.0 / M_PI, -1.835, 1e-3);
+  EXPECT_NEAR(turn.euler.pitch_rad, 1.9e-4 * 36.0, 1e-12);  // 0.39 deg bow up at 6 m/s
+  // After the slow-down: no heel, the trim of 3 m/s.
+  const sim::MotionState slow = heeled.at(480.0);
+  EXPECT_NEAR(slow.euler.roll_rad, 0.0, 1e-15);
+  EXPECT_NEAR(slow.euler.pitch_rad, 1.9e-4 * 9.0, 1e-12);
+  // Horizontal motion (speed, course, position rates) is the rigid hull's; only the attitude differs.
+  for (const double t : {5.0, 50.0, 95.0, 250.0}) {
+    EXPECT_EQ(heeled.at(t).v_n, rigid.at(t).v_n) << t;
+    EXPECT_EQ(heeled.at(t).euler.yaw_rad, rigid.at(t).euler.yaw_rad) << t;
+  }
+  // A zero hull response is the two-argument (rigid) motion, bit for bit.
+  const sim::ShipMotion zero(p, sim::draw_sea_motion(calm, 1), HullResponse{});
+  EXPECT_EQ(zero.at(50.0).q_nb.coeffs(), rigid.at(50.0).q_nb.coeffs());
+  // euler() (the gyrocompass's and the TG's source) agrees with at().
+  EXPECT_EQ(heeled.euler(50.0).roll_rad, turn.euler.roll_rad);
+  EXPECT_EQ(heeled.euler(480.0).pitch_rad, slow.euler.pitch_rad);
+
+  // simulate_voyage takes the hull from its config: the truth attitude in the turn is heeled.
+  SimulatorConfig sc;
+  sc.duration_s = 100.0;
+  sc.imu.rate_hz = 10.0;
+  sc.voyage = p;
+  sc.sea = calm;
+  sc.hull = hull;
+  const SimulatedVoyage v = simulate_voyage(sc);
+  const TrajectoryPoint& at50 = v.truth[500];
+  ASSERT_EQ(at50.t_ns, sc.start_time_ns + 50 * kNsPerSecond);
+  EXPECT_NEAR(rot::quat_to_euler(at50.q_nb).roll_rad, turn.euler.roll_rad, 1e-9);
+}
+
+TEST(SimMotion, HullResponseRatesMatchFiniteDifferences) {
+  // The added roll / pitch rates enter omega_nb_b (the IMU's gyros): check them, and the body rate, against
+  // centred differences over a voyage with turns, speed changes and waves, at the entry / exit of the ramps.
+  SimulatorConfig c = moving(1800.0, 100.0, 10.0);
+  c.hull.turn_heel_factor = 3.0;
+  c.hull.speed_trim_rad_per_mps2 = 1.9e-4;
+  const sim::ShipMotion motion(c.voyage, sim::draw_sea_motion(c.sea, c.seed), c.hull);
+  const double h = 1e-3;
+  double max_de = 0.0, max_dw = 0.0;
+  for (double t = 0.5; t < 1800.0; t += 1.7) {
+    const sim::MotionState m = motion.at(t);
+    const sim::MotionState mp = motion.at(t + h);
+    const sim::MotionState mm = motion.at(t - h);
+    const Eigen::Vector3d e_fd((mp.euler.roll_rad - mm.euler.roll_rad) / (2.0 * h),
+                               (mp.euler.pitch_rad - mm.euler.pitch_rad) / (2.0 * h),
+                               (mp.euler.yaw_rad - mm.euler.yaw_rad) / (2.0 * h));
+    max_de = std::max(max_de, (e_fd - m.euler_rates_radps).norm());
+    const Eigen::Vector3d w_fd = rot::quat_to_rotvec(mm.q_nb.conjugate() * mp.q_nb) / (2.0 * h);
+    max_dw = std::max(max_dw, (w_fd - m.omega_nb_b).norm());
+  }
+  EXPECT_LT(max_de, 1e-6);
+  EXPECT_LT(max_dw, 1e-6);
+}
+
 TEST(SimMotion, DefaultVoyageHasTheAdvertisedShape) {
   for (const double duration : {1800.0, 3600.0, 300.0}) {
     SimulatorConfig c = moving(duration, 10.0, 10.0);
@@ -1150,6 +1222,9 @@ TEST(SimulatorValidate, EveryInvalidFieldIsNamed) {
       {"sea.pitch_amplitude_rad", [](SimulatorConfig& c) { c.sea.pitch_amplitude_rad = 1.0; }},
       {"sea.yaw_amplitude_rad", [](SimulatorConfig& c) { c.sea.yaw_amplitude_rad = 1.0; }},
       {"sea.heave_amplitude_m", [](SimulatorConfig& c) { c.sea.heave_amplitude_m = 50.0; }},
+      {"hull.turn_heel_factor", [](SimulatorConfig& c) { c.hull.turn_heel_factor = -1.0; }},
+      {"hull.turn_heel_factor", [&](SimulatorConfig& c) { c.hull.turn_heel_factor = nan; }},
+      {"hull.speed_trim_rad_per_mps2", [](SimulatorConfig& c) { c.hull.speed_trim_rad_per_mps2 = 0.02; }},
       {"imu.kind", [](SimulatorConfig& c) { c.imu.kind = static_cast<ImuKind>(7); }},
       {"imu.increment_substeps", [](SimulatorConfig& c) { c.imu.increment_substeps = 0; }},
       {"imu.errors.gyro_bias_radps[1]", [](SimulatorConfig& c) { c.imu.errors.gyro_bias_radps.y() = INFINITY; }},
