@@ -88,7 +88,9 @@ class ShipMotion {
 
   /// Sorted instants [s] where the speed or course profile switches between its analytic pieces (start and
   /// end of each ramp and plateau). Between consecutive breakpoints every kinematic quantity is analytic; at
-  /// a breakpoint omega_nb_b and a_n are C1 but their second derivatives jump, so quadratures split there.
+  /// a breakpoint omega_nb_b and a_n are C1 but their second derivatives jump (with a hull response, whose heel
+  /// rate holds the course acceleration, omega_nb_b is C0 and its first derivative jumps), so quadratures split
+  /// there.
   const std::vector<double>& breakpoints() const { return breakpoints_; }
 
   const std::vector<SmoothStep>& speed_steps() const { return speed_steps_; }
