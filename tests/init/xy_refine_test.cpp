@@ -103,16 +103,16 @@ TEST(XyRefine, CeresRecoversTheSimulationPairOverTenSeeds) { ceres_over_seeds(0.
 // the coarse stage (init.xy.coarse_points) and the open re-run gates (init.xy.rerun_open_gates) fix both.
 TEST(XyRefine, CeresRecoversTheRealDataPairOverTenSeeds) { ceres_over_seeds(0.0405, 0.1615, "real"); }
 
-// DISABLED for time: ~350 re-runs per grid refinement (~50 s on the shared machine); run with
-// --gtest_also_run_disabled_tests or bench_xy.
-TEST(XyRefine, DISABLED_GridBesideCeresOnTheSameWindow) {
-  // The paper's loop on the same objective, one seed per pair (a grid refinement costs ~7x the re-runs of
-  // Ceres; the benchmark compares them at length). Reported beside Ceres with its loop table.
+// xy_grid beside xy_ceres on the same window: seed 1 of the simulation pair (the grid's ~900 re-runs take about a
+// minute with two threads; bench_xy_bench compares both on five windows). The real-data pair runs with
+// --gtest_also_run_disabled_tests (XyRefine.DISABLED_GridBesideCeresRealPair).
+void grid_beside_ceres(int first_pair, int last_pair) {
+  // The paper's loop on the same objective. Reported beside Ceres with its loop table.
   const XyRefineConfig cfg = testing::test_xy_config();
   const std::unique_ptr<XyRefiner> grid = plugins::make_xy_grid_refiner(cfg);
   const std::unique_ptr<XyRefiner> ceres = plugins::make_xy_ceres_refiner(cfg);
   const double pairs[2][2] = {{0.039, 0.016}, {0.0405, 0.1615}};
-  for (int p = 0; p < 2; ++p) {
+  for (int p = first_pair; p <= last_pair; ++p) {
     const std::uint64_t seed = 1;
     XyCase c(testing::xy_voyage_config(seed, pairs[p][0], pairs[p][1], Manoeuvre::kCalibration, 1800.0,
                                        testing::small_ship_hull()));
@@ -137,6 +137,9 @@ TEST(XyRefine, DISABLED_GridBesideCeresOnTheSameWindow) {
     EXPECT_EQ(rg.path[1].axis, 'x');  // X first (Q14)
   }
 }
+
+TEST(XyRefine, GridBesideCeresOnTheSameWindow) { grid_beside_ceres(0, 0); }
+TEST(XyRefine, DISABLED_GridBesideCeresRealPair) { grid_beside_ceres(1, 1); }
 
 }  // namespace
 }  // namespace shipnav::init
