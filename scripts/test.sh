@@ -38,23 +38,26 @@ if [ "${SKIP_SANITIZE:-0}" != 1 ] && [ -n "${SHIPNAV_TEST_DEADLINE:-}" ]; then
 fi
 
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
-  # Benchmarks are not run under the sanitizers; RelWithDebInfo is -O1 -g1 here (cmake/ShipnavOptions.cmake):
-  # line tables for the reports at a third of the compile time of -O2 -g.
+  # Only what the sanitizer run executes is built: no benchmarks, no monte_carlo executables. RelWithDebInfo is
+  # -O1 -g1 here (cmake/ShipnavOptions.cmake): line tables for the reports at a third of the compile time of -O2 -g;
+  # the test sources and the command-line / config / DDS glue are instrumented at -O0 (half the compile time).
   # Warnings are enforced (-Werror) by the Release build above; GCC's flow-analysis warnings are unreliable
   # under ASan instrumentation (false -Wmaybe-uninitialized in std::variant copies), so they do not fail here.
   BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo SANITIZE=ON \
-    CMAKE_EXTRA="-DSHIPNAV_BUILD_BENCHMARKS=OFF -DSHIPNAV_WERROR=OFF" \
+    CMAKE_EXTRA="-DSHIPNAV_BUILD_BENCHMARKS=OFF -DSHIPNAV_MONTE_CARLO_TESTS=OFF -DSHIPNAV_WERROR=OFF" \
     bash scripts/setup.sh
   # NOTE: Debian's Fast DDS 2.9 (libfastrtps) itself trips two checks, both inside the library:
   # new-delete-type-mismatch in RTPSReader::~RTPSReader (found by tests/dds under ASan) and process-lifetime
   # singletons reported as leaks. The first check is off for the run, the leaks of the two libraries are
   # suppressed (tests/sanitizers/lsan.supp); everything else stays fatal.
-  # The Monte-Carlo accuracy executables (label monte_carlo: ten seeds of 30-minute voyages) ran in the Release
-  # suite above; they add no code path of their own, so the sanitizer run leaves them out.
+  # The Monte-Carlo accuracy executables (label monte_carlo: ten seeds of 30-minute voyages) and the tests labelled
+  # `slow` (long voyages or many EKF re-runs over code paths that shorter tests of their folder run; the list and
+  # why each is covered are in tests/CMakeLists.txt) ran in the Release suite above; the sanitizer run leaves them
+  # out.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0 \
   LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_ctest --test-dir build-asan --output-on-failure -j "$JOBS" --timeout 1800 -LE monte_carlo
+    run_ctest --test-dir build-asan --output-on-failure -j "$JOBS" --timeout 1800 -LE "monte_carlo|slow"
   clean_shm
   echo "test.sh: sanitizer build and suite took $(( $(date +%s) - stage0 - release_s )) s"
 fi

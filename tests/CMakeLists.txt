@@ -7,17 +7,43 @@ include(GoogleTest)
 # `test_<folder>_<name>`, labelled `monte_carlo` instead of their folder. The sanitizer run of scripts/test.sh leaves
 # them out (`-LE monte_carlo`): they add no code path the single-seed tests do not run, and under ASan they would take
 # most of the CI budget. The full-length demo check (30 + 60 min voyage, initialization with xy_ceres) shares the label
-# for the same reason.
+# for the same reason. The sanitizer build of scripts/test.sh does not even build them
+# (-DSHIPNAV_MONTE_CARLO_TESTS=OFF).
+option(SHIPNAV_MONTE_CARLO_TESTS "Build the monte_carlo test executables" ON)
 set(shipnav_monte_carlo_tests init/initializer_accuracy_test init/xy_refine_test app/demo_outage_test)
+
+# Tests that repeat, on long voyages or many re-runs, code paths that shorter tests of the same folder run
+# (label `slow` instead of their folder). They run in the Release suite; the sanitizer run of scripts/test.sh leaves
+# them out (`-LE "monte_carlo|slow"`), which keeps it at a few minutes while every source still runs under ASan +
+# UBSan through the shorter tests. Per folder (the executable's name): `shipnav_slow_tests_<folder>`, gtest names.
+# A renamed test silently moves back into its folder's label (and into the sanitizer run), never out of the suite.
+set(shipnav_slow_tests_init
+  XyLandscape.GridPathIsTheLoopTable
+  XyRefine.StraightCalmVoyageTriggersTheGuard)
+set(shipnav_slow_tests_app
+  DemoOutage.LandscapeRunGivesTheRefinerPathsResidualsAndTheirPlots)
+set(shipnav_slow_tests_filters
+  EkfConsistency.MonteCarloNeesInsideTheChiSquareBand)
 
 function(shipnav_add_test_executable exe label)
   add_executable(${exe} ${ARGN})
   target_link_libraries(${exe} PRIVATE shipnav_app GTest::gtest_main GTest::gmock shipnav_warnings)
   target_compile_definitions(${exe} PRIVATE SHIPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             SHIPNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The test code itself is compiled at a low optimization level (shipnav_test_opt in cmake/ShipnavOptions.cmake):
+  # the engine it calls keeps the build type's flags.
+  target_compile_options(${exe} PRIVATE ${shipnav_test_opt})
   # One label per test: gtest_discover_tests passes its PROPERTIES through a script unquoted, so a list
   # ("init;monte_carlo") would lose all but its first element.
-  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
+  set(slow "${shipnav_slow_tests_${label}}")
+  if(slow)
+    list(JOIN slow ":" slow_filter)
+    gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${slow_filter}"
+                         PROPERTIES TIMEOUT 600 LABELS ${label})
+    gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_filter}" PROPERTIES TIMEOUT 600 LABELS slow)
+  else()
+    gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
+  endif()
 endfunction()
 
 file(GLOB_RECURSE test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -27,7 +53,9 @@ foreach(src ${test_srcs})
   get_filename_component(dir ${src} DIRECTORY)
   get_filename_component(folder ${dir} NAME)
   if("${folder}/${name}" IN_LIST shipnav_monte_carlo_tests)
-    shipnav_add_test_executable(test_${folder}_${name} monte_carlo ${src})
+    if(SHIPNAV_MONTE_CARLO_TESTS)
+      shipnav_add_test_executable(test_${folder}_${name} monte_carlo ${src})
+    endif()
   else()
     list(APPEND test_folders ${folder})
     list(APPEND test_srcs_${folder} ${src})

@@ -97,10 +97,13 @@ TEST(InitCommand, TruthFileGivesTheErrorTable) {
   const std::string cfg = write_file(dir / "c.yaml", kInitSim);
   const std::string truth =
       write_file(dir / "t.json", R"({"gyro_bias_dps": [-0.0913, 0.102, 0.003585], "accel_bias_mps2": [0.039, 0.016, -0.01033]})");
-  const CliResult r = run({"init", "--config", cfg, "--truth", truth});
+  // The X/Y refinement (xy_ceres, run by the test above) is left out: the truth file is what is tested here, and
+  // the refinement's EKF re-runs were 73 s of this test under ASan (the file is read after the initialization).
+  const CliResult r = run({"init", "--config", cfg, "--truth", truth, "--set", "init.xy.method=none"});
   ASSERT_EQ(r.rc, shipnav::app::kExitOk) << r.out << r.err;
   EXPECT_NE(r.out.find(truth), std::string::npos);
-  const CliResult bad = run({"init", "--config", cfg, "--truth", (dir / "missing.json").string()});
+  const CliResult bad =
+      run({"init", "--config", cfg, "--truth", (dir / "missing.json").string(), "--set", "init.xy.method=none"});
   EXPECT_EQ(bad.rc, shipnav::app::kExitUsage);
   fs::remove_all(dir);
 }
@@ -122,7 +125,9 @@ TEST(InitCommand, ItsReportSeedsTheBiasesOfARun) {
   // starts from the report's biases and sigmas (first nav.csv row), not from zero.
   const fs::path dir = temp_dir("seed");
   const std::string cfg = write_file(dir / "c.yaml", kInitSim);
-  ASSERT_EQ(run({"init", "--config", cfg, "--out", (dir / "init").string()}).rc, shipnav::app::kExitOk);
+  // Without the X/Y refinement (run by PrintsThePaperTablesAndWritesTheReports): the gyro seed is what is checked.
+  ASSERT_EQ(run({"init", "--config", cfg, "--out", (dir / "init").string(), "--set", "init.xy.method=none"}).rc,
+            shipnav::app::kExitOk);
   ASSERT_EQ(run({"simulate", "--config", cfg, "--out", (dir / "voyage").string()}).rc, shipnav::app::kExitOk);
   std::ifstream rep(dir / "init" / "init_report.json");
   const nlohmann::json seed = nlohmann::json::parse(rep).at("seed");
