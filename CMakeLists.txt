@@ -27,11 +27,6 @@ shipnav_add_library(filters DEPS shipnav::nav)
 shipnav_add_library(init    DEPS shipnav::filters Ceres::ceres)
 shipnav_add_library(plugins DEPS shipnav::init ${CMAKE_DL_LIBS})
 shipnav_add_library(io      EXCLUDE dds DEPS shipnav::nav shipnav::filters shipnav::init yaml-cpp nlohmann_json::nlohmann_json)
-# The configuration glue is compiled at shipnav_glue_opt (-O0 in the sanitizer build; cmake/ShipnavOptions.cmake).
-if(shipnav_glue_opt)
-  file(GLOB io_glue_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/io/config*.cpp)
-  set_source_files_properties(${io_glue_srcs} PROPERTIES COMPILE_OPTIONS "${shipnav_glue_opt}")
-endif()
 
 # Fast DDS lives only in io/dds (its own target shipnav_dds, generated IDL code); off: no DDS anywhere.
 if(SHIPNAV_WITH_DDS AND EXISTS ${PROJECT_SOURCE_DIR}/io/dds/CMakeLists.txt)

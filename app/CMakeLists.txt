@@ -5,11 +5,6 @@ target_include_directories(shipnav_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 target_link_libraries(shipnav_app PUBLIC shipnav::plugins shipnav::io CLI11::CLI11 spdlog::spdlog fmt::fmt
                                   PRIVATE shipnav_warnings)
 add_library(shipnav::app ALIAS shipnav_app)
-# The command-line glue is compiled at shipnav_glue_opt (-O0 in the sanitizer build; cmake/ShipnavOptions.cmake).
-if(shipnav_glue_opt)
-  file(GLOB app_glue_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-  set_source_files_properties(${app_glue_srcs} PROPERTIES COMPILE_OPTIONS "${shipnav_glue_opt}")
-endif()
 
 add_executable(shipnav main.cpp)
 target_link_libraries(shipnav PRIVATE shipnav_app shipnav_warnings)

@@ -20,19 +20,3 @@ if(SHIPNAV_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(shipnav_sanitizers INTERFACE -fsanitize=address,undefined)
 endif()
-
-# Optimization of the code that only drives the engine: the test sources (every build) and, in the sanitizer build,
-# the command line and configuration glue. Compiling it is most of the build's CPU time (Eigen, gtest, CLI11 and
-# yaml-cpp templates), running it is not: the engine it calls keeps the build type's flags.
-#  - Release: the tests at -O1 (a third less compile time than -O3 here; -Werror still applies, and -O1 keeps
-#    GCC's flow-analysis warnings).
-#  - Sanitizer build (RelWithDebInfo, -O1 -g1): the tests, app/cli.cpp, app/cmd_*.cpp, io/config*.cpp and io/dds at
-#    -O0 (instrumented as before; half the compile time of -O1 under ASan, measured on the io tests).
-set(shipnav_test_opt "")
-set(shipnav_glue_opt "")
-if(SHIPNAV_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
-  set(shipnav_test_opt -O0)
-  set(shipnav_glue_opt -O0)
-elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
-  set(shipnav_test_opt -O1)
-endif()

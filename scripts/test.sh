@@ -39,8 +39,7 @@ fi
 
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   # Only what the sanitizer run executes is built: no benchmarks, no monte_carlo executables. RelWithDebInfo is
-  # -O1 -g1 here (cmake/ShipnavOptions.cmake): line tables for the reports at a third of the compile time of -O2 -g;
-  # the test sources and the command-line / config / DDS glue are instrumented at -O0 (half the compile time).
+  # -O1 -g1 here (cmake/ShipnavOptions.cmake): line tables for the reports at a third of the compile time of -O2 -g.
   # Warnings are enforced (-Werror) by the Release build above; GCC's flow-analysis warnings are unreliable
   # under ASan instrumentation (false -Wmaybe-uninitialized in std::variant copies), so they do not fail here.
   BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo SANITIZE=ON \

@@ -30,9 +30,9 @@ function(shipnav_add_test_executable exe label)
   target_link_libraries(${exe} PRIVATE shipnav_app GTest::gtest_main GTest::gmock shipnav_warnings)
   target_compile_definitions(${exe} PRIVATE SHIPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                             SHIPNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  # The test code itself is compiled at a low optimization level (shipnav_test_opt in cmake/ShipnavOptions.cmake):
-  # the engine it calls keeps the build type's flags.
-  target_compile_options(${exe} PRIVATE ${shipnav_test_opt})
+  # NOTE: the test sources keep the build type's flags. Compiled at -O0 in the sanitizer build (half its compile
+  # time) they made the engine several times slower in the tests (Faults.SixtySecondGnssOutage... 10x): the linker
+  # keeps the first copy of each inline function (Eigen's), and the test objects come first on the link line.
   # One label per test: gtest_discover_tests passes its PROPERTIES through a script unquoted, so a list
   # ("init;monte_carlo") would lose all but its first element.
   set(slow "${shipnav_slow_tests_${label}}")

@@ -43,7 +43,5 @@ target_include_directories(shipnav_dds PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
                                        PRIVATE ${gen_dir})
 target_link_libraries(shipnav_dds PUBLIC shipnav::io PRIVATE fastrtps fastcdr shipnav_warnings)
 target_link_libraries(shipnav_dds PUBLIC shipnav_sanitizers)
-# The DDS adapter and the generated type support are glue: shipnav_glue_opt (-O0 in the sanitizer build).
-target_compile_options(shipnav_dds PRIVATE ${shipnav_glue_opt})
 set_target_properties(shipnav_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(shipnav::dds ALIAS shipnav_dds)

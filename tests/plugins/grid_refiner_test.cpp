@@ -19,9 +19,9 @@ namespace {
 TEST(XyGridSmall, OneLoopOfThreePointsThenOneRefinementPass) {
   init::XyRefineConfig cfg = init::testing::test_xy_config();
   cfg.joint_z = false;
-  cfg.grid_min_mps2 = -0.02;
-  cfg.grid_max_mps2 = 0.08;
-  cfg.grid_step_mps2 = 0.05;  // the grid {-0.02, 0.03, 0.08}
+  cfg.grid_min_mps2 = -0.05;
+  cfg.grid_max_mps2 = 0.05;
+  cfg.grid_step_mps2 = 0.05;  // the grid {-0.05, 0, 0.05}: it holds the start, so no scan can raise the cost
   cfg.grid_max_loops = 1;
   cfg.refine_tolerance_mps2 = 5e-3;
   const init::testing::XyCase& c = init::testing::short_zigzag_case();
