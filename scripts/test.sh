@@ -25,9 +25,9 @@ release_s=$(( $(date +%s) - stage0 ))
 echo "test.sh: Release build and suite took ${release_s} s"
 
 # SHIPNAV_TEST_DEADLINE (epoch seconds, set by .ci/run from the CI time limit): the sanitizer stage costs about
-# as much as the Release stage (its build at -O1 -g1 is as heavy as the Release build, its suite is slower), so
-# it starts only when 2x the Release stage's time, measured just above on this machine, is left before the
-# deadline. Otherwise it is skipped and says so; it never runs into the CI limit half-way.
+# 1.5x the Release stage (its build at -O1 -g1 is heavier than the Release build; its suite, without the monte_carlo
+# and slow labels, should take about 5 min), so it starts only when 2x the Release stage's time, measured just
+# above on this machine, is left before the deadline. Otherwise it is skipped and says so; it never runs into the CI limit half-way.
 if [ "${SKIP_SANITIZE:-0}" != 1 ] && [ -n "${SHIPNAV_TEST_DEADLINE:-}" ]; then
   left=$(( SHIPNAV_TEST_DEADLINE - $(date +%s) ))
   if (( left < 2 * release_s )); then

@@ -17,11 +17,27 @@ set(shipnav_monte_carlo_tests init/initializer_accuracy_test init/xy_refine_test
 # them out (`-LE "monte_carlo|slow"`), which keeps it at a few minutes while every source still runs under ASan +
 # UBSan through the shorter tests. Per folder (the executable's name): `shipnav_slow_tests_<folder>`, gtest names.
 # A renamed test silently moves back into its folder's label (and into the sanitizer run), never out of the suite.
+# Each with what runs its code under the sanitizers instead (times: ASan, clean-clone CI run of d9b18a5):
+#  XyLandscape.GridPathIsTheLoopTable (380 s before it was cut to 2 loops): xy_grid by XyGridSmall.* (plugins).
+#  XyLandscape.CeresPathRunsFromTheStartToTheResultDownhill (61 s): xy_ceres with its coarse stage and the path
+#    it records by InitCommand.PrintsThePaperTablesAndWritesTheReports (the default init runs xy_ceres).
+#  XyObjective.DifferenceStepStudy (23 s): the objective by the other XyObjective.* tests.
+#  XyRefine.StraightCalmVoyageTriggersTheGuard (284 s before the coarse stage was taken out): the guard by
+#    XyObjective.CovarianceHelpersAndGuard, the refiner by the tests above.
+#  DemoOutage.LandscapeRunGivesTheRefinerPathsResidualsAndTheirPlots (231 s): the landscape by
+#    XyLandscape.IsTheObjectiveOnTheGridAroundThePaths, demo --out by DemoOutage.OutDirGets...; not under the
+#    sanitizers: only the landscape / compared-refiner part of the demo's output writer.
+#  DemoOutage.SwappingTheStrategyInTheConfigChangesOnlyTheStrategy (22 s): run_outage_demo by the other
+#    DemoOutage.* tests, the strategies by tests/plugins.
+#  EkfConsistency.MonteCarloNeesInsideTheChiSquareBand (28 s): the EKF by every other tests/filters test.
 set(shipnav_slow_tests_init
   XyLandscape.GridPathIsTheLoopTable
+  XyLandscape.CeresPathRunsFromTheStartToTheResultDownhill
+  XyObjective.DifferenceStepStudy
   XyRefine.StraightCalmVoyageTriggersTheGuard)
 set(shipnav_slow_tests_app
-  DemoOutage.LandscapeRunGivesTheRefinerPathsResidualsAndTheirPlots)
+  DemoOutage.LandscapeRunGivesTheRefinerPathsResidualsAndTheirPlots
+  DemoOutage.SwappingTheStrategyInTheConfigChangesOnlyTheStrategy)
 set(shipnav_slow_tests_filters
   EkfConsistency.MonteCarloNeesInsideTheChiSquareBand)
 
